@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.22)
+project(VirtualHuman VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VH_BUILD_TESTS "Build the tests" ON)
+option(VH_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+# Warnings on, and errors: a new warning fails the build.
+add_compile_options(-Wall -Wextra -Wpedantic -Werror)
+if(VH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+
+set(VH_URDF "${CMAKE_SOURCE_DIR}/model/urdf/virtual_human.urdf")
+
+add_subdirectory(model)
+add_subdirectory(examples)
+if(VH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

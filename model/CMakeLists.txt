@@ -1,0 +1,16 @@
+# The virtual human: multibody model (URDF loader, Model/Data) and its dynamics algorithms.
+add_library(vh_model STATIC
+  multibody/model.cpp
+  multibody/data.cpp
+  multibody/urdf_loader.cpp
+  dynamics/kinematics.cpp
+  dynamics/jacobians.cpp
+  dynamics/center_of_mass.cpp
+  dynamics/rnea.cpp
+  dynamics/crba.cpp
+  dynamics/aba.cpp
+  dynamics/energy.cpp
+  dynamics/configuration.cpp
+)
+target_include_directories(vh_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vh_model PUBLIC Eigen3::Eigen PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML)

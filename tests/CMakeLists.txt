@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(cpp)
+add_subdirectory(probe)
+if(VH_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,2 @@
+add_executable(vh_dynamics_probe dynamics_probe.cpp)
+target_link_libraries(vh_dynamics_probe PRIVATE vh_model)
