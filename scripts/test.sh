@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Sets up, builds and runs every test: C++ unit tests (ctest) in a release build and again under
+# AddressSanitizer + UndefinedBehaviorSanitizer, then the Python tests (pytest).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$root"
+bash scripts/setup.sh
+bash scripts/build.sh build -DCMAKE_BUILD_TYPE=Release
+bash scripts/build.sh build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+  -DVH_SANITIZE=ON -DVH_BUILD_BENCHMARKS=OFF
+echo "== C++ tests (release)"
+ctest --test-dir build --output-on-failure -j2
+echo "== C++ tests (ASan + UBSan)"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-sanitize --output-on-failure -j2
+echo "== Python tests"
+VH_BUILD_DIR="$root/build" .venv/bin/python -m pytest -q tests/python
