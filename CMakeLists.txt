@@ -31,6 +31,7 @@ pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 set(VH_URDF "${CMAKE_SOURCE_DIR}/model/urdf/virtual_human.urdf")
 
 add_subdirectory(model)
+add_subdirectory(solver)
 add_subdirectory(examples)
 if(VH_BUILD_TESTS)
   enable_testing()

@@ -4,7 +4,8 @@ add_executable(vh_unit_tests
   spatial_test.cpp
   dynamics_identities_test.cpp
   kinematics_test.cpp
+  cvode_integrator_test.cpp
 )
-target_link_libraries(vh_unit_tests PRIVATE vh_model GTest::gtest_main)
+target_link_libraries(vh_unit_tests PRIVATE vh_model vh_solver GTest::gtest_main)
 target_compile_definitions(vh_unit_tests PRIVATE VH_DEFAULT_URDF="${VH_URDF}")
 gtest_discover_tests(vh_unit_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,23 @@
+# Numerical engines: CVODE time integration.
+find_package(SUNDIALS 6.4 REQUIRED CONFIG)
+
+# Static SUNDIALS, so that the FMU binary loads on machines without SUNDIALS installed.
+# libsundials_cvode.a (SUNDIALS 6) already bundles the generic core, the serial N_Vector, the dense
+# SUNMatrix, the dense SUNLinearSolver and the Newton solver, so it is the only archive linked.
+# Debian's export of SUNDIALS::sunlinsoldense_static lists SUNDIALS::sunmatrixdense_shared in its
+# interface, which would add a runtime dependency on the shared library again.
+if(TARGET SUNDIALS::cvode_static)
+  set(VH_SUNDIALS_LIBRARIES SUNDIALS::cvode_static)
+else()
+  message(WARNING "Static SUNDIALS not found: linking the shared libraries")
+  set(VH_SUNDIALS_LIBRARIES SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+                            SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
+endif()
+
+add_library(vh_solver STATIC
+  cvode_integrator.cpp
+)
+# Includes read "solver/cvode_integrator.hpp".
+target_include_directories(vh_solver PUBLIC ${CMAKE_SOURCE_DIR})
+# SUNDIALS is public so that callers can compare IntegrationStatus::flag with CV_* constants.
+target_link_libraries(vh_solver PUBLIC Eigen3::Eigen ${VH_SUNDIALS_LIBRARIES})
