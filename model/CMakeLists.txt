@@ -11,6 +11,12 @@ add_library(vh_model STATIC
   dynamics/aba.cpp
   dynamics/energy.cpp
   dynamics/configuration.cpp
+  contact/ground_contact.cpp
+  plant/plant.cpp
+  plant/balance_monitor.cpp
+  plant/standing_posture.cpp
+  control/joint_posture.cpp
+  simulation/plant_simulator.cpp
 )
 target_include_directories(vh_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vh_model PUBLIC Eigen3::Eigen PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML)
+target_link_libraries(vh_model PUBLIC Eigen3::Eigen vh_solver PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML)

@@ -21,4 +21,11 @@ double potentialEnergy(const Model& model, Data& data, const ConfigRef& q) {
   return data.potential_energy;
 }
 
+Vector6 spatialMomentum(const Model& model, Data& data, const ConfigRef& q, const ConfigRef& v) {
+  forwardKinematics(model, data, q, v);
+  Vector6 h = Vector6::Zero();
+  for (int i = 0; i < model.nbodies; ++i) h += data.oMi[i].actForce(model.inertia[i] * data.v[i]);
+  return h;
+}
+
 }  // namespace vh

@@ -4,6 +4,7 @@ add_executable(vh_unit_tests
   spatial_test.cpp
   dynamics_identities_test.cpp
   kinematics_test.cpp
+  plant_test.cpp
   cvode_integrator_test.cpp
 )
 target_link_libraries(vh_unit_tests PRIVATE vh_model vh_solver GTest::gtest_main)

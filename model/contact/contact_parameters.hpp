@@ -1,0 +1,28 @@
+// Parameters of the compliant foot-ground contact (one set for all 8 sole corners).
+#pragma once
+
+namespace vh {
+
+struct ContactParameters {
+  // Hunt-Crossley normal force f_n = k d^1.5 (1 + 1.5 c d_dot) (OpenSim's form). Defaults:
+  // OpenSim DynamicJumperModel, E = 1e8 N/m^2 with 1 cm spheres -> k ~ 4.7e6 N/m^1.5, c = 0.5
+  // s/m: about 0.6 mm penetration at a standing load of 86 N per corner.
+  double stiffness = 4.7e6;  // N/m^1.5
+  double damping = 0.5;      // s/m
+  // Coulomb friction, mu = 1.0 as in the ICRA 2011 companion paper.
+  double friction = 1.0;
+  // Tangential (bristle) spring and damper per corner, ours: 0.1 mm of elastic deflection
+  // under a 20 N tangential load, and a damping that makes the foot's tangential mode
+  // overdamped (foot ~1 kg: 2 sqrt(k m) ~ 900 N s/m).
+  double tangential_stiffness = 2.0e5;  // N/m
+  double tangential_damping = 1.0e3;    // N s/m
+  // Elasto-plastic bristle (Dupont et al. 2002): below this fraction of the Coulomb limit the
+  // anchor does not move at all (true stiction, no creep); between it and the limit the
+  // anchor starts to follow the motion smoothly.
+  double breakaway_fraction = 0.7;
+  // Time constant with which a bristle stretched past the Coulomb limit (the normal force
+  // fell) or out of contact relaxes; short against the 10 ms control period.
+  double relaxation_time = 1.0e-3;  // s
+};
+
+}  // namespace vh

@@ -1,0 +1,351 @@
+#include "plant/plant.hpp"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "dynamics/aba.hpp"
+#include "dynamics/center_of_mass.hpp"
+#include "dynamics/crba.hpp"
+#include "dynamics/energy.hpp"
+#include "dynamics/jacobians.hpp"
+#include "dynamics/rnea.hpp"
+#include "multibody/model_error.hpp"
+
+namespace vh {
+namespace {
+
+// Pulls the integrated quaternion back to unit length (its drift is first order in the
+// integration error); 1/s.
+constexpr double kQuaternionCorrectionRate = 10.0;
+
+const char* const kContactFrameNames[kContactCount] = {"lfoot_c1", "lfoot_c2", "lfoot_c3", "lfoot_c4",
+                                                       "rfoot_c1", "rfoot_c2", "rfoot_c3", "rfoot_c4"};
+
+Model withGravity(Model body, const Eigen::Vector3d& gravity) {
+  body.gravity = gravity;
+  return body;
+}
+
+// q_dot = 1/2 E(q) w for q = (x, y, z, w) and the body angular velocity w.
+Eigen::Matrix<double, 4, 3> quaternionRateMatrix(const Eigen::Vector4d& c) {
+  const double x = c[0], y = c[1], z = c[2], w = c[3];
+  Eigen::Matrix<double, 4, 3> e;
+  e << w, -z, y, z, w, -x, -y, x, w, -x, -y, -z;
+  return 0.5 * e;
+}
+
+// World spatial velocity (at the origin) of a body: the sum of its supporting joints' motions.
+Vector6 worldVelocity(const Model& model, const Data& dyn, int body, const Eigen::Ref<const Eigen::VectorXd>& v) {
+  Vector6 ov = Vector6::Zero();
+  for (int i = body; i >= 0; i = model.parent[i]) {
+    const int first = model.idxV(i);
+    ov += dyn.oJ.middleCols(first, model.nvOf(i)) * v.segment(first, model.nvOf(i));
+  }
+  return ov;
+}
+
+// Adds the contact forces, as generalized forces J_c^T f_c, to `out` (nv).
+void addContactForces(const Plant& plant, const PlantData& data, Eigen::Ref<Eigen::VectorXd> out) {
+  const Model& model = plant.model;
+  for (int foot = 0; foot < 2; ++foot) {
+    Vector6 wrench = Vector6::Zero();  // world, about the origin
+    for (int j = foot * 4; j < foot * 4 + 4; ++j) {
+      const Eigen::Vector3d& f = data.contacts[j].force;
+      wrench.head<3>() += f;
+      wrench.tail<3>() += data.points[j].position.cross(f);
+    }
+    for (int i = plant.foot_bodies[foot]; i >= 0; i = model.parent[i]) {
+      const int first = model.idxV(i);
+      out.segment(first, model.nvOf(i)) += data.dyn.oJ.middleCols(first, model.nvOf(i)).transpose() * wrench;
+    }
+  }
+}
+
+void computeStopTorques(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& v) {
+  const Model& model = plant.model;
+  const JointStopParameters& p = plant.params.stops;
+  for (int j = 0; j < model.nActuated(); ++j) {
+    const double angle = data.q_unit[Model::kRootNq + j];
+    const double rate = v[Model::kRootNv + j];
+    double torque = 0.0;
+    if (angle > model.upper_limit[j]) {
+      const double depth = angle - model.upper_limit[j];
+      torque = std::min(0.0, -p.stiffness * depth - p.damping * std::min(1.0, depth / p.damping_depth) * rate);
+    } else if (angle < model.lower_limit[j]) {
+      const double depth = model.lower_limit[j] - angle;
+      torque = std::max(0.0, p.stiffness * depth - p.damping * std::min(1.0, depth / p.damping_depth) * rate);
+    }
+    data.stop_torque[j] = torque;
+  }
+}
+
+}  // namespace
+
+Plant::Plant(Model body, const PlantParameters& parameters)
+    : model(withGravity(std::move(body), parameters.gravity)), params(parameters), layout(model) {
+  for (int j = 0; j < kContactCount; ++j) contact_frames[j] = model.frameId(kContactFrameNames[j]);
+  foot_bodies = {model.frames[contact_frames[0]].body, model.frames[contact_frames[4]].body};
+  for (int j = 0; j < kContactCount; ++j) {
+    if (model.frames[contact_frames[j]].body != foot_bodies[footOfContact(j)])
+      throw ModelError("model '" + model.source + "': the corners of one foot must be on one body (" +
+                       kContactFrameNames[j] + ")");
+  }
+}
+
+PlantData::PlantData(const Plant& plant)
+    : dyn(plant.model),
+      q_unit(Eigen::VectorXd::Zero(plant.model.nq)),
+      generalized_force(Eigen::VectorXd::Zero(plant.model.nv)),
+      stop_torque(Eigen::VectorXd::Zero(plant.model.nActuated())),
+      actuator_torque(Eigen::VectorXd::Zero(plant.model.nActuated())),
+      stiffness(Eigen::MatrixXd::Zero(plant.model.nv, plant.model.nv)),
+      damping(Eigen::MatrixXd::Zero(plant.model.nv, plant.model.nv)),
+      force_rhs(Eigen::MatrixXd::Zero(plant.model.nv, plant.model.nq + plant.model.nv + 2 * kContactCount)),
+      config_rate(Eigen::MatrixXd::Zero(plant.model.nq, plant.model.nv)),
+      config_to_tangent(Eigen::MatrixXd::Zero(plant.model.nv, plant.model.nq)),
+      mass_llt(plant.model.nv) {
+  for (auto& J : contact_jacobians) J = Matrix6x::Zero(6, plant.model.nv);
+}
+
+void evaluateContacts(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y) {
+  const Model& model = plant.model;
+  const StateLayout& s = plant.layout;
+  data.q_unit = y.segment(s.q, s.nq);
+  data.q_unit.segment<4>(3).normalize();
+  const auto v = y.segment(s.v, s.nv);
+  computeJointJacobians(model, data.dyn, data.q_unit);
+  for (int foot = 0; foot < 2; ++foot)
+    data.foot_velocity[foot] = worldVelocity(model, data.dyn, plant.foot_bodies[foot], v);
+  for (int j = 0; j < kContactCount; ++j) {
+    const Frame& frame = model.frames[plant.contact_frames[j]];
+    ContactPointState& point = data.points[j];
+    const Vector6& ov = data.foot_velocity[plant.footOfContact(j)];
+    point.position = data.dyn.oMi[frame.body].actPoint(frame.placement.p);
+    point.velocity = ov.head<3>() + ov.tail<3>().cross(point.position);
+    point.anchor = y.segment<2>(s.anchors + 2 * j);
+    data.contacts[j] = groundContact(plant.params.contact, point);
+  }
+}
+
+int plantDerivative(const Plant& plant, PlantData& data, const PlantInputs& inputs,
+                    const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> ydot) {
+  const Model& model = plant.model;
+  const StateLayout& s = plant.layout;
+  const int n = model.nActuated();
+  if (!y.allFinite()) return 1;
+  const auto v = y.segment(s.v, s.nv);
+  evaluateContacts(plant, data, y);
+  computeStopTorques(plant, data, v);
+
+  const auto angles = data.q_unit.tail(n);
+  data.actuator_torque = inputs.tau + inputs.servo_stiffness.cwiseProduct(inputs.servo_reference - angles) -
+                         inputs.servo_damping.cwiseProduct(v.tail(n));
+  Eigen::VectorXd& force = data.generalized_force;
+  force.head<6>().setZero();
+  force.tail(n) = data.actuator_torque + data.stop_torque;
+  addContactForces(plant, data, force);
+  const SE3& root = data.dyn.oMi[0];
+  Vector6 push;
+  push << inputs.root_force, root.p.cross(inputs.root_force);
+  force.head<6>() += data.dyn.oJ.leftCols<6>().transpose() * push;
+
+  const Eigen::VectorXd& ddq = aba(model, data.dyn, data.q_unit, v, force);
+
+  // Configuration rate: root position in world, quaternion, joint angles.
+  const Eigen::Vector4d quat = y.segment<4>(s.q + 3);
+  const Eigen::Vector3d root_velocity = root.R * v.head<3>();
+  ydot.segment<3>(s.q) = root_velocity;
+  ydot.segment<4>(s.q + 3) = quaternionRateMatrix(quat) * v.segment<3>(3) +
+                             kQuaternionCorrectionRate * (1.0 - quat.squaredNorm()) * quat;
+  ydot.segment(s.q + Model::kRootNq, n) = v.tail(n);
+  ydot.segment(s.v, s.nv) = ddq;
+
+  double contact_power = 0.0;
+  for (int j = 0; j < kContactCount; ++j) {
+    ydot.segment<2>(s.anchors + 2 * j) = data.contacts[j].anchor_rate;
+    contact_power += data.contacts[j].force.dot(data.points[j].velocity);
+  }
+  ydot[s.work + kActuatorWork] = data.actuator_torque.dot(v.tail(n));
+  ydot[s.work + kContactWork] = contact_power;
+  ydot[s.work + kJointStopWork] = data.stop_torque.dot(v.tail(n));
+  ydot[s.work + kExternalWork] = inputs.root_force.dot(root_velocity);
+  return ydot.allFinite() ? 0 : 1;
+}
+
+int plantJacobian(const Plant& plant, PlantData& data, const PlantInputs& inputs,
+                  const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::MatrixXd> J) {
+  const Model& model = plant.model;
+  const StateLayout& s = plant.layout;
+  const int n = model.nActuated(), nq = s.nq, nv = s.nv;
+  const auto v = y.segment(s.v, nv);
+  evaluateContacts(plant, data, y);
+  J.setZero();
+
+  // Kinematic rows: q_dot = T(q) v, and G = d(tangent)/d(q numbers) for the other rows.
+  const Eigen::Vector4d quat = y.segment<4>(s.q + 3);
+  const Matrix3& R = data.dyn.oMi[0].R;
+  const Eigen::Matrix<double, 4, 3> E = quaternionRateMatrix(quat);
+  data.config_rate.setZero();
+  data.config_rate.topLeftCorner<3, 3>() = R;
+  data.config_rate.block<4, 3>(3, 3) = E;
+  data.config_rate.bottomRightCorner(n, n).setIdentity();
+  J.block(s.q, s.v, nq, nv) = data.config_rate;
+  J.block<4, 4>(s.q + 3, s.q + 3) =
+      -2.0 * kQuaternionCorrectionRate * quat * quat.transpose() +
+      kQuaternionCorrectionRate * (1.0 - quat.squaredNorm()) * Eigen::Matrix4d::Identity();
+  data.config_to_tangent.setZero();
+  data.config_to_tangent.topLeftCorner<3, 3>() = R.transpose();
+  data.config_to_tangent.block<3, 4>(3, 3) = 4.0 * E.transpose();  // w = 2 E_unit^T q_dot
+  data.config_to_tangent.bottomRightCorner(n, n).setIdentity();
+
+  // Stiff generalized forces: contacts and stops.
+  data.stiffness.setZero();
+  data.damping.setZero();
+  data.force_rhs.setZero();
+  for (int j = 0; j < kContactCount; ++j) {
+    Matrix6x& Jc = data.contact_jacobians[j];
+    frameJacobian(model, data.dyn, plant.contact_frames[j], Jc);
+    const ContactResponse& c = data.contacts[j];
+    const auto Jlin = Jc.topRows<3>();
+    data.stiffness.noalias() += Jlin.transpose() * (c.dforce_dposition * Jlin);
+    data.damping.noalias() += Jlin.transpose() * (c.dforce_dvelocity * Jlin);
+    data.force_rhs.middleCols<2>(nq + nv + 2 * j).noalias() = Jlin.transpose() * c.dforce_danchor;
+    // Anchor rows.
+    const int row = s.anchors + 2 * j;
+    J.block<2, 2>(row, row) = c.danchor_danchor;
+    const Eigen::Matrix<double, 2, 3> anchor_dposition =
+        -c.danchor_danchor * Eigen::Matrix<double, 2, 3>::Identity();
+    J.block(row, s.q, 2, nq).noalias() = (anchor_dposition * Jlin) * data.config_to_tangent;
+    J.block(row, s.v, 2, nv).noalias() = c.danchor_dvelocity * Jlin;
+  }
+  data.stiffness.diagonal().tail(n) -= inputs.servo_stiffness;
+  data.damping.diagonal().tail(n) -= inputs.servo_damping;
+  const JointStopParameters& p = plant.params.stops;
+  for (int j = 0; j < n; ++j) {
+    const double angle = data.q_unit[Model::kRootNq + j];
+    const double depth = std::max(angle - model.upper_limit[j], model.lower_limit[j] - angle);
+    if (depth > 0.0) {
+      data.stiffness(6 + j, 6 + j) -= p.stiffness;
+      data.damping(6 + j, 6 + j) -= p.damping * std::min(1.0, depth / p.damping_depth);
+    }
+  }
+  data.force_rhs.leftCols(nq).noalias() = data.stiffness * data.config_to_tangent;
+  data.force_rhs.middleCols(nq, nv) = data.damping;
+  data.mass_llt.compute(crba(model, data.dyn, data.q_unit));
+  if (data.mass_llt.info() != Eigen::Success) return -1;
+  data.mass_llt.solveInPlace(data.force_rhs);
+  J.block(s.v, s.q, nv, nq + nv + 2 * kContactCount) = data.force_rhs;
+  (void)v;
+  return J.allFinite() ? 0 : 1;
+}
+
+PlantEnergies plantEnergies(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y) {
+  const StateLayout& s = plant.layout;
+  data.q_unit = y.segment(s.q, s.nq);
+  data.q_unit.segment<4>(3).normalize();
+  PlantEnergies e;
+  e.kinetic = kineticEnergy(plant.model, data.dyn, data.q_unit, y.segment(s.v, s.nv));
+  e.potential = potentialEnergy(plant.model, data.dyn, data.q_unit);
+  for (int k = 0; k < kWorkTermCount; ++k) e.work[k] = y[s.work + k];
+  return e;
+}
+
+namespace {
+
+// Residual of static equilibrium at root height z, roll and pitch: total normal force minus the
+// weight, and the moments of the normal forces about the CoM's vertical (x and y).
+Eigen::Vector3d equilibriumResidual(const Plant& plant, PlantData& data, Eigen::VectorXd& y,
+                                    const Eigen::Vector3d& u) {
+  const StateLayout& s = plant.layout;
+  const Eigen::Quaterniond quat(Eigen::AngleAxisd(u[1], Eigen::Vector3d::UnitX()) *
+                                Eigen::AngleAxisd(u[2], Eigen::Vector3d::UnitY()));
+  y[s.q + 2] = u[0];
+  y.segment<4>(s.q + 3) = quat.coeffs();
+  for (int j = 0; j < kContactCount; ++j) y.segment<2>(s.anchors + 2 * j).setZero();
+  evaluateContacts(plant, data, y);
+  const Vector3 com = centerOfMass(plant.model, data.dyn, data.q_unit);
+  const double weight = plant.model.total_mass * plant.params.gravity.norm();
+  Eigen::Vector3d r(-weight, 0.0, 0.0);
+  for (int j = 0; j < kContactCount; ++j) {
+    const double f = staticNormalForce(plant.params.contact, -data.points[j].position.z());
+    r[0] += f;
+    r[1] += (data.points[j].position.y() - com.y()) * f;
+    r[2] += (data.points[j].position.x() - com.x()) * f;
+  }
+  return r / weight;
+}
+
+}  // namespace
+
+Eigen::VectorXd standingState(const Plant& plant, PlantData& data, const Eigen::VectorXd& joint_angles,
+                              double x, double y_position) {
+  const Model& model = plant.model;
+  const StateLayout& s = plant.layout;
+  if (joint_angles.size() != model.nActuated())
+    throw ModelError("standingState: " + std::to_string(joint_angles.size()) + " joint angles for " +
+                     std::to_string(model.nActuated()) + " joints");
+  if (!(plant.params.gravity.norm() > 0.0)) throw ModelError("standingState: no gravity, no standing");
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(s.size);
+  y.segment(s.q, model.nq) = model.neutralConfiguration();
+  y[s.q] = x;
+  y[s.q + 1] = y_position;
+  y.segment(s.q + Model::kRootNq, model.nActuated()) = joint_angles;
+
+  // Start with the lowest corner at the penetration that would carry an eighth of the weight.
+  y[s.q + 2] = 0.0;
+  evaluateContacts(plant, data, y);
+  double lowest = data.points[0].position.z();
+  for (const auto& p : data.points) lowest = std::min(lowest, p.position.z());
+  const double weight = model.total_mass * plant.params.gravity.norm();
+  Eigen::Vector3d u(-lowest - staticPenetration(plant.params.contact, weight / kContactCount), 0.0, 0.0);
+
+  // Newton on (height, roll, pitch) with a difference-quotient Jacobian: three unknowns, once.
+  Eigen::Vector3d r = equilibriumResidual(plant, data, y, u);
+  for (int iteration = 0; iteration < 50 && r.norm() > 1e-13; ++iteration) {
+    Eigen::Matrix3d jac;
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d du = Eigen::Vector3d::Zero();
+      du[k] = 1e-7;
+      jac.col(k) = (equilibriumResidual(plant, data, y, u + du) - equilibriumResidual(plant, data, y, u - du)) / 2e-7;
+    }
+    u -= jac.fullPivLu().solve(r);
+    r = equilibriumResidual(plant, data, y, u);
+  }
+  if (!(r.norm() <= 1e-10))
+    throw ModelError("standingState: no static equilibrium on flat feet for this posture (residual " +
+                     std::to_string(r.norm()) + " of the weight)");
+  for (int foot = 0; foot < 2; ++foot) {
+    double load = 0.0;
+    for (int j = 4 * foot; j < 4 * foot + 4; ++j) load += data.contacts[j].normal_force;
+    if (!(load > 0.0)) throw ModelError("standingState: a foot carries no load in this posture");
+  }
+  for (int j = 0; j < kContactCount; ++j) y.segment<2>(s.anchors + 2 * j) = data.points[j].position.head<2>();
+  return y;
+}
+
+ContactForces contactForces(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y) {
+  evaluateContacts(plant, data, y);
+  ContactForces forces;
+  for (int j = 0; j < kContactCount; ++j) forces[j] = data.contacts[j].force;
+  return forces;
+}
+
+void gravityCompensationTorques(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y,
+                                const ContactForces& forces, Eigen::Ref<Eigen::VectorXd> tau) {
+  const Model& model = plant.model;
+  evaluateContacts(plant, data, y);
+  for (int j = 0; j < kContactCount; ++j) data.contacts[j].force = forces[j];
+  Eigen::VectorXd& force = data.generalized_force;
+  force.setZero();
+  addContactForces(plant, data, force);
+  const Eigen::VectorXd& g = computeGeneralizedGravity(model, data.dyn, data.q_unit);
+  tau = g.tail(model.nActuated()) - force.tail(model.nActuated());
+}
+
+void staticHoldingTorques(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y,
+                          Eigen::Ref<Eigen::VectorXd> tau) {
+  gravityCompensationTorques(plant, data, y, contactForces(plant, data, y), tau);
+}
+
+}  // namespace vh

@@ -1,0 +1,24 @@
+#include "plant/standing_posture.hpp"
+
+#include <string>
+
+namespace vh {
+
+Eigen::VectorXd standingPosture(const Model& model) {
+  Eigen::VectorXd angles = Eigen::VectorXd::Zero(model.nActuated());
+  const double knee = 0.1;
+  for (int i = 1; i < model.nbodies; ++i) {
+    const std::string& name = model.joint_names[i];
+    const auto is = [&](const char* suffix) {
+      return name.size() == std::string(suffix).size() + 2 && name.compare(2, std::string::npos, suffix) == 0;
+    };
+    double angle = 0.0;
+    if (is("knee_flex")) angle = knee;
+    if (is("hip_flex") || is("ankle_flex")) angle = 0.5 * knee;  // -hip + knee - ankle = 0: flat sole
+    if (is("elbow_flex")) angle = 0.15;
+    angles[model.idxV(i) - Model::kRootNv] = angle;
+  }
+  return angles;
+}
+
+}  // namespace vh

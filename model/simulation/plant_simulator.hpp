@@ -1,0 +1,74 @@
+// The plant integrated by CVODE from one control instant to the next, torques held between.
+#pragma once
+
+#include "plant/balance_monitor.hpp"
+#include "plant/plant.hpp"
+#include "solver/cvode_integrator.hpp"
+#include "solver/ode_system.hpp"
+
+namespace vh {
+
+struct PlantSimulatorOptions {
+  IntegratorOptions integrator;
+  bool analytic_jacobian = true;   // plantJacobian, else CVODE's difference quotients
+  bool reinit_each_advance = false;     // restart CVODE at every control instant
+  bool continue_through_jumps = false;  // keep CVODE's history when the inputs jump (fragile)
+};
+
+// y' = f(y) for CVODE, with the inputs held.
+class PlantOde : public OdeSystem {
+ public:
+  PlantOde(const Plant& plant, PlantData& data, const PlantInputs& inputs, bool analytic_jacobian)
+      : plant_(plant), data_(data), inputs_(inputs), analytic_jacobian_(analytic_jacobian) {}
+  int dimension() const override { return plant_.layout.size; }
+  int derivative(double, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> ydot) override {
+    return plantDerivative(plant_, data_, inputs_, y, ydot);
+  }
+  bool providesJacobian() const override { return analytic_jacobian_; }
+  int jacobian(double, const Eigen::Ref<const Eigen::VectorXd>& y, const Eigen::Ref<const Eigen::VectorXd>&,
+               Eigen::Ref<Eigen::MatrixXd> J) override {
+    return plantJacobian(plant_, data_, inputs_, y, J);
+  }
+
+ private:
+  const Plant& plant_;
+  PlantData& data_;
+  const PlantInputs& inputs_;
+  bool analytic_jacobian_;
+};
+
+class PlantSimulator {
+ public:
+  PlantSimulator(const Plant& plant, const PlantSimulatorOptions& options);
+
+  // Starts from state y0 at time t0 (CVODE re-initialised); the energy reference is y0.
+  void reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0);
+  // Integrates to t_next with the inputs held from now on. On failure the state is the last one
+  // CVODE reached and the status says where and why.
+  IntegrationStatus advance(double t_next, const PlantInputs& inputs);
+
+  const Plant& plant() const { return plant_; }
+  const Eigen::VectorXd& state() const { return y_; }
+  double time() const { return integrator_.time(); }
+  const IntegratorStats& stats() const { return integrator_.stats(); }
+  // Contacts and CoM at the current state (fills data().points/contacts and data().dyn.com).
+  PlantData& evaluate();
+  PlantData& data() { return data_; }
+  PlantEnergies energies() { return plantEnergies(plant_, data_, y_); }
+  // (E + V)(t) - (E + V)(0) - the work of actuators, contacts, stops and pushes.
+  double energyBalanceError();
+  const BalanceStatus& balance() const { return monitor_.status(); }
+
+ private:
+  const Plant& plant_;
+  PlantSimulatorOptions options_;
+  PlantData data_;
+  PlantInputs inputs_;
+  PlantOde ode_;
+  CvodeIntegrator integrator_;
+  Eigen::VectorXd y_;
+  double initial_energy_ = 0.0;
+  BalanceMonitor monitor_;
+};
+
+}  // namespace vh
