@@ -16,6 +16,7 @@ endif()
 
 add_library(vh_solver STATIC
   cvode_integrator.cpp
+  eigen_dense_linear_solver.cpp
 )
 # Includes read "solver/cvode_integrator.hpp".
 target_include_directories(vh_solver PUBLIC ${CMAKE_SOURCE_DIR})

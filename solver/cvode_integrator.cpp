@@ -1,5 +1,7 @@
 #include "solver/cvode_integrator.hpp"
 
+#include "solver/eigen_dense_linear_solver.hpp"
+
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -281,7 +283,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& opt
   if (d.state == nullptr || d.jacobian_matrix == nullptr) {
     throw std::runtime_error("CvodeIntegrator: cannot allocate SUNDIALS vector or matrix");
   }
-  d.linear_solver = SUNLinSol_Dense(d.state, d.jacobian_matrix, d.context);
+  d.linear_solver = makeEigenDenseLinearSolver(d.context, n);
   d.cvode_memory = CVodeCreate(CV_BDF, d.context);
   if (d.linear_solver == nullptr || d.cvode_memory == nullptr) {
     throw std::runtime_error("CvodeIntegrator: cannot create the CVODE solver");
@@ -408,6 +410,17 @@ const IntegratorStats& CvodeIntegrator::stats() const {
 
 double CvodeIntegrator::time() const {
   return impl_->time;
+}
+
+void CvodeIntegrator::weightedLocalErrors(Eigen::Ref<Eigen::VectorXd> out) const {
+  Impl& d = *impl_;
+  N_Vector errors = N_VNew_Serial(d.dimension, d.context);
+  N_Vector weights = N_VNew_Serial(d.dimension, d.context);
+  CVodeGetEstLocalErrors(d.cvode_memory, errors);
+  CVodeGetErrWeights(d.cvode_memory, weights);
+  for (int k = 0; k < d.dimension; ++k) out[k] = NV_Ith_S(errors, k) * NV_Ith_S(weights, k);
+  N_VDestroy(errors);
+  N_VDestroy(weights);
 }
 
 }  // namespace vh

@@ -68,6 +68,10 @@ class CvodeIntegrator {
   void setTolerances(double rtol, double atol);
 
   const IntegratorStats& stats() const;
+  // Diagnostics of the last step: CVODE's estimated local error of each component times its
+  // error weight (a component above 1 fails the error test), written into `out` (allocates a
+  // scratch vector: not for the loop).
+  void weightedLocalErrors(Eigen::Ref<Eigen::VectorXd> out) const;
   double time() const;
 
  private:

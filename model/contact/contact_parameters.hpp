@@ -8,7 +8,7 @@ struct ContactParameters {
   // OpenSim DynamicJumperModel, E = 1e8 N/m^2 with 1 cm spheres -> k ~ 4.7e6 N/m^1.5, c = 0.5
   // s/m: about 0.6 mm penetration at a standing load of 86 N per corner.
   double stiffness = 4.7e6;  // N/m^1.5
-  double damping = 0.5;      // s/m
+  double damping = 2.0;      // s/m
   // Coulomb friction, mu = 1.0 as in the ICRA 2011 companion paper.
   double friction = 1.0;
   // Tangential (bristle) spring and damper per corner, ours: 0.1 mm of elastic deflection
@@ -23,6 +23,9 @@ struct ContactParameters {
   // Time constant with which a bristle stretched past the Coulomb limit (the normal force
   // fell) or out of contact relaxes; short against the 10 ms control period.
   double relaxation_time = 1.0e-3;  // s
+  // Normal force over which the anchor's law blends from "follow the point" (in the air) to
+  // the bristle (in contact): 1 N, about 1 % of a corner's standing load.
+  double touchdown_force = 1.0;  // N
 };
 
 }  // namespace vh

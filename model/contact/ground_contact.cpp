@@ -46,10 +46,11 @@ ContactResponse groundContact(const ContactParameters& p, const ContactPointStat
   // velocity, bounded by the Coulomb cone. (Damping the bristle's own rate instead would push
   // the wrong way while a stretched bristle relaxes.)
   const double limit = p.friction * r.normal_force;
+  // Out of contact the anchor follows the point and relaxes onto it, so that the bristle is
+  // unstretched at touchdown (smooth in the state: no direction of a vanishing stretch).
+  const Eigen::Vector2d free_rate = tangential_velocity + stretch / p.relaxation_time;
   if (limit <= 0.0) {
-    // Out of contact: the anchor follows the point and relaxes onto it, so that the bristle is
-    // unstretched at touchdown. Smooth in the state (no direction of a vanishing stretch).
-    r.anchor_rate = tangential_velocity + stretch / p.relaxation_time;
+    r.anchor_rate = free_rate;
     r.danchor_dvelocity.leftCols<2>().setIdentity();
     r.danchor_danchor = -Eigen::Matrix2d::Identity() / p.relaxation_time;
     r.sliding = true;
@@ -74,6 +75,16 @@ ContactResponse groundContact(const ContactParameters& p, const ContactPointStat
     r.danchor_danchor = -Eigen::Matrix2d::Identity() / p.relaxation_time;
   }
   r.sliding = follow >= 1.0;
+  // Touchdown: blend from the free law to the contact law as the normal force rises through
+  // touchdown_force, so that the anchor's rate is continuous when a lightly loaded corner
+  // flickers in and out of contact (a jump would fail CVODE's error test at every flicker).
+  const double in_contact = smoothStep(r.normal_force / p.touchdown_force);
+  if (in_contact < 1.0) {
+    r.anchor_rate = in_contact * r.anchor_rate + (1.0 - in_contact) * free_rate;
+    r.danchor_dvelocity.leftCols<2>() =
+        in_contact * r.danchor_dvelocity.leftCols<2>() + (1.0 - in_contact) * Eigen::Matrix2d::Identity();
+    r.danchor_danchor = in_contact * r.danchor_danchor - (1.0 - in_contact) * Eigen::Matrix2d::Identity() / p.relaxation_time;
+  }
 
   Eigen::Vector2d ft = -p.tangential_stiffness * stretch - p.tangential_damping * tangential_velocity;
   double scale = 1.0;

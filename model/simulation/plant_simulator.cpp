@@ -4,13 +4,29 @@
 
 namespace vh {
 
+namespace {
+
+// Absolute tolerances per component from the scalar atol (in metres and radians): velocities
+// and energies live on a scale 1 / (10 ms) larger than positions, so their atol is 100 atol.
+PlantSimulatorOptions withComponentTolerances(const Plant& plant, PlantSimulatorOptions options) {
+  if (options.integrator.atol_vector.size() != 0) return options;
+  const StateLayout& s = plant.layout;
+  Eigen::VectorXd atol = Eigen::VectorXd::Constant(s.size, options.integrator.atol);
+  atol.segment(s.v, s.nv) *= 100.0;
+  atol.segment(s.work, kWorkTermCount) *= 100.0;
+  options.integrator.atol_vector = atol;
+  return options;
+}
+
+}  // namespace
+
 PlantSimulator::PlantSimulator(const Plant& plant, const PlantSimulatorOptions& options)
     : plant_(plant),
-      options_(options),
+      options_(withComponentTolerances(plant, options)),
       data_(plant),
       inputs_(plant),
       ode_(plant, data_, inputs_, options.analytic_jacobian),
-      integrator_(ode_, options.integrator),
+      integrator_(ode_, options_.integrator),
       y_(Eigen::VectorXd::Zero(plant.layout.size)) {}
 
 void PlantSimulator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
@@ -25,9 +41,13 @@ IntegrationStatus PlantSimulator::advance(double t_next, const PlantInputs& inpu
   // A jump in the inputs is a discontinuity of f: CVODE's BDF history across it fails the error
   // test down to the minimum step (measured: tests/benchmarks/plant_benchmark.cpp), so CVODE
   // restarts there; while the inputs stay the same it continues with its history.
-  const bool jump = inputs.tau != inputs_.tau || inputs.servo_reference != inputs_.servo_reference ||
-                    inputs.servo_stiffness != inputs_.servo_stiffness ||
-                    inputs.servo_damping != inputs_.servo_damping || inputs.root_force != inputs_.root_force;
+  // Changes at rounding level (a feedforward recomputed at a state at rest) are not jumps.
+  const auto changed = [](const auto& a, const auto& b) {
+    return (a - b).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + b.cwiseAbs().maxCoeff());
+  };
+  const bool jump = changed(inputs.tau, inputs_.tau) || changed(inputs.servo_reference, inputs_.servo_reference) ||
+                    changed(inputs.servo_stiffness, inputs_.servo_stiffness) ||
+                    changed(inputs.servo_damping, inputs_.servo_damping) || changed(inputs.root_force, inputs_.root_force);
   inputs_.tau = inputs.tau;
   inputs_.servo_reference = inputs.servo_reference;
   inputs_.servo_stiffness = inputs.servo_stiffness;

@@ -9,6 +9,8 @@
 namespace vh {
 
 struct PlantSimulatorOptions {
+  // rtol, and atol for positions and angles (velocities and energies get 100 atol) unless
+  // integrator.atol_vector is given.
   IntegratorOptions integrator;
   bool analytic_jacobian = true;   // plantJacobian, else CVODE's difference quotients
   bool reinit_each_advance = false;     // restart CVODE at every control instant
@@ -51,6 +53,7 @@ class PlantSimulator {
   const Eigen::VectorXd& state() const { return y_; }
   double time() const { return integrator_.time(); }
   const IntegratorStats& stats() const { return integrator_.stats(); }
+  const CvodeIntegrator& integrator() const { return integrator_; }
   // Contacts and CoM at the current state (fills data().points/contacts and data().dyn.com).
   PlantData& evaluate();
   PlantData& data() { return data_; }

@@ -1,13 +1,16 @@
-// Plant speed: simulated seconds per wall second for the standing body under a posture PD
-// updated every 10 ms, with CVODE's counters per simulated second. Compares the analytic
-// approximate Jacobian with CVODE's difference quotients, and continuing through the torque
-// updates (stop time) with re-initialising CVODE at each of them.
+// Plant speed: simulated seconds per wall second for the standing body held by a posture PD
+// (a stiff in-plant joint servo plus gravity-compensation feedforward recomputed every 10 ms,
+// so the torques jump at every control instant), starting from a small random joint velocity
+// so that there is motion to integrate. Prints CVODE's counters per simulated second and where
+// the time goes, and compares the analytic approximate Jacobian with CVODE's difference
+// quotients and re-initialising CVODE at every control instant with continuing through them.
 //
 //   vh_plant_benchmark [URDF] [--seconds S]
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <random>
 #include <string>
 
 #include "control/joint_posture.hpp"
@@ -17,42 +20,75 @@
 
 namespace {
 
-struct Result {
-  double wall = 0.0;
-  vh::IntegratorStats stats;
-  bool ok = true;
-  std::string message;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The posture PD of the benchmark, sampled every 10 ms: gravity compensation
+// g_act(q) - (J_c^T f_static)_act at the current state plus a joint PD whose gains give each
+// joint 20 rad/s, critically damped, with the inertia it sees (postureGainsFromInertia).
+struct PostureController {
+  PostureController(const vh::Plant& plant, const Eigen::VectorXd& y0)
+      : work(plant),
+        static_forces(vh::contactForces(plant, work, y0)),
+        gains(vh::postureGainsFromInertia(plant.model, work.dyn, y0.head(plant.model.nq), 20.0, 1.0)),
+        reference(y0.segment(vh::Model::kRootNq, plant.model.nActuated())),
+        pd(plant.model.nActuated()) {}
+  void operator()(const vh::Plant& plant, const Eigen::VectorXd& y, vh::PlantInputs& inputs) {
+    const vh::StateLayout& s = plant.layout;
+    vh::gravityCompensationTorques(plant, work, y, static_forces, inputs.tau);
+    vh::jointPostureTorque(gains, reference, y.segment(s.q, s.nq), y.segment(s.v, s.nv), pd);
+    inputs.tau += pd;
+  }
+  vh::PlantData work;
+  vh::ContactForces static_forces;
+  vh::JointPostureGains gains;
+  Eigen::VectorXd reference, pd;
 };
 
-Result runStanding(const vh::Plant& plant, const Eigen::VectorXd& y0, const vh::PlantSimulatorOptions& options,
-                   double seconds) {
+struct Result {
+  double wall = 0.0, controller = 0.0;
+  vh::IntegratorStats stats;
+  std::string failure;
+};
+
+Result run(const vh::Plant& plant, const Eigen::VectorXd& y0, const vh::PlantSimulatorOptions& options,
+           double seconds) {
   const double period = 0.01;
   vh::PlantSimulator sim(plant, options);
   sim.reset(0.0, y0);
-  const int n = plant.model.nActuated();
-  const vh::StateLayout& s = plant.layout;
-  const vh::JointPostureGains gains =
-      vh::postureGainsFromInertia(plant.model, sim.data().dyn, y0.head(plant.model.nq), 20.0, 1.0);
-  Eigen::VectorXd feedforward(n), pd(n);
-  vh::staticHoldingTorques(plant, sim.data(), y0, feedforward);
-  const Eigen::VectorXd reference = y0.segment(vh::Model::kRootNq, n);
+  PostureController controller(plant, y0);
   vh::PlantInputs inputs(plant);
   Result result;
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   const int periods = static_cast<int>(seconds / period + 0.5);
   for (int k = 1; k <= periods; ++k) {
-    vh::jointPostureTorque(gains, reference, sim.state().segment(s.q, s.nq), sim.state().segment(s.v, s.nv), pd);
-    inputs.tau = feedforward + pd;
+    const auto c = Clock::now();
+    controller(plant, sim.state(), inputs);
+    result.controller += secondsSince(c);
     const vh::IntegrationStatus status = sim.advance(k * period, inputs);
     if (!status.ok) {
-      result.ok = false;
-      result.message = status.message;
+      result.failure = status.message;
       break;
     }
   }
-  result.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.wall = secondsSince(start);
   result.stats = sim.stats();
   return result;
+}
+
+// Wall time of one call of f, median of batches.
+template <class F>
+double timePerCall(F f) {
+  double best = 1e300;
+  for (int batch = 0; batch < 5; ++batch) {
+    const auto start = Clock::now();
+    for (int k = 0; k < 200; ++k) f();
+    best = std::min(best, secondsSince(start) / 200);
+  }
+  return best;
 }
 
 }  // namespace
@@ -69,24 +105,49 @@ int main(int argc, char** argv) {
   try {
     const vh::Plant plant(vh::loadUrdfModel(urdf), vh::PlantParameters());
     vh::PlantData data(plant);
-    const Eigen::VectorXd y0 = vh::standingState(plant, data, vh::standingPosture(plant.model));
-    std::printf("standing body, posture PD at 10 ms, %.1f s simulated, rtol 1e-6 atol 1e-8\n", seconds);
-    std::printf("%-34s %9s %9s %10s %10s %9s %7s\n", "variant", "wall (s)", "x real", "steps/s", "rhs/s",
-                "jac/s", "order");
-    for (const bool analytic : {true, false}) {
-      for (const bool reinit : {false, true}) {
-        vh::PlantSimulatorOptions options;
-        options.analytic_jacobian = analytic;
-        options.reinit_each_advance = reinit;
-        const double run = analytic ? seconds : std::min(seconds, 1.0);  // difference quotients are slow
-        const Result r = runStanding(plant, y0, options, run);
-        const std::string name = std::string(analytic ? "analytic Jacobian" : "difference quotients") +
-                                 (reinit ? ", reinit" : ", continue");
-        std::printf("%-34s %9.3f %9.1f %10.0f %10.0f %9.1f %7d%s%s\n", name.c_str(), r.wall, run / r.wall,
-                    r.stats.steps / run, r.stats.rhs_evaluations / run, r.stats.jacobian_evaluations / run,
-                    r.stats.last_order, r.ok ? "" : "  FAILED: ", r.message.c_str());
+    const Eigen::VectorXd rest = vh::standingState(plant, data, vh::standingPosture(plant.model));
+    Eigen::VectorXd perturbed = rest;  // random joint velocities, 0.2 rad/s rms
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> normal;
+    for (int j = 0; j < plant.model.nActuated(); ++j) perturbed[plant.layout.v + 6 + j] = 0.2 * normal(rng);
+
+    vh::PlantInputs inputs(plant);
+    PostureController controller(plant, perturbed);
+    controller(plant, perturbed, inputs);
+    Eigen::VectorXd ydot(plant.layout.size);
+    Eigen::MatrixXd J(plant.layout.size, plant.layout.size);
+    const double rhs_time = timePerCall([&] { vh::plantDerivative(plant, data, inputs, perturbed, ydot); });
+    const double jac_time = timePerCall([&] { vh::plantJacobian(plant, data, inputs, perturbed, J); });
+
+    std::printf("standing body, posture PD sampled at 10 ms, rtol 1e-6 atol 1e-8, state size %d\n",
+                plant.layout.size);
+    std::printf("one right-hand side %.1f us, one analytic Jacobian %.1f us\n", 1e6 * rhs_time, 1e6 * jac_time);
+    std::printf("%-52s %8s %8s %9s %9s %8s %8s %6s %6s %6s\n", "variant", "wall(s)", "x real", "steps/s",
+                "rhs/s", "jac/s", "setup/s", "rhs%", "jac%", "ctrl%");
+    for (const bool at_rest : {true, false}) {
+      for (const bool analytic : {true, false}) {
+        for (const bool reinit : {true, false}) {
+          vh::PlantSimulatorOptions options;
+          options.analytic_jacobian = analytic;
+          options.continue_through_jumps = !reinit;
+          const double span = analytic || at_rest ? seconds : std::min(seconds, 1.0);  // difference quotients are slow
+          const Result r = run(plant, at_rest ? rest : perturbed, options, span);
+          const std::string name = std::string(at_rest ? "at rest" : "perturbed") +
+                                   (analytic ? ", analytic Jacobian" : ", difference quotients") +
+                                   (reinit ? ", reinit at jumps" : ", continue");
+          const double rhs_share = r.stats.rhs_evaluations * rhs_time / r.wall;
+          const double jac_share = analytic ? r.stats.jacobian_evaluations * jac_time / r.wall : 0.0;
+          std::printf("%-52s %8.3f %8.1f %9.0f %9.0f %8.1f %8.1f %5.0f%% %5.0f%% %5.0f%%%s%s\n", name.c_str(),
+                      r.wall, span / r.wall, r.stats.steps / span, r.stats.rhs_evaluations / span,
+                      r.stats.jacobian_evaluations / span, r.stats.linear_setups / span, 100 * rhs_share,
+                      100 * jac_share, 100 * r.controller / r.wall, r.failure.empty() ? "" : "  FAILED: ",
+                      r.failure.c_str());
+        }
       }
     }
+    std::printf("(rhs%% and jac%%: evaluations x the time of one; the rest is CVODE: LU of the %d x %d\n"
+                " iteration matrix at each setup, triangular solves, step logic)\n",
+                plant.layout.size, plant.layout.size);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vh_plant_benchmark: %s\n", e.what());

@@ -1,0 +1,77 @@
+#include "solver/eigen_dense_linear_solver.hpp"
+
+#include <new>
+
+#include <Eigen/LU>
+#include <nvector/nvector_serial.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+namespace vh {
+namespace {
+
+struct Content {
+  explicit Content(int n) : n(n), lu(n) {}
+  int n;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  int last_flag = 0;
+};
+
+Content& content(SUNLinearSolver solver) { return *static_cast<Content*>(solver->content); }
+
+SUNLinearSolver_Type getType(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+SUNLinearSolver_ID getId(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+int initialize(SUNLinearSolver) { return SUNLS_SUCCESS; }
+
+int setup(SUNLinearSolver solver, SUNMatrix A) {
+  Content& c = content(solver);
+  const Eigen::Map<const Eigen::MatrixXd> matrix(SUNDenseMatrix_Data(A), c.n, c.n);
+  c.lu.compute(matrix);
+  // A zero pivot: tell CVODE the setup failed recoverably, so that it cuts the step.
+  const auto pivots = c.lu.matrixLU().diagonal();
+  c.last_flag = (pivots.array() == 0.0).any() || !pivots.allFinite() ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
+  return c.last_flag;
+}
+
+int solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, realtype) {
+  Content& c = content(solver);
+  Eigen::Map<Eigen::VectorXd> xv(N_VGetArrayPointer(x), c.n);
+  const Eigen::Map<const Eigen::VectorXd> bv(N_VGetArrayPointer(b), c.n);
+  xv = bv;
+  c.lu.permutationP().applyThisOnTheLeft(xv);
+  c.lu.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(xv);
+  c.lu.matrixLU().triangularView<Eigen::Upper>().solveInPlace(xv);
+  c.last_flag = SUNLS_SUCCESS;
+  return c.last_flag;
+}
+
+sunindextype lastFlag(SUNLinearSolver solver) { return content(solver).last_flag; }
+
+int freeSolver(SUNLinearSolver solver) {
+  if (solver == nullptr) return SUNLS_SUCCESS;
+  delete static_cast<Content*>(solver->content);
+  solver->content = nullptr;
+  SUNLinSolFreeEmpty(solver);
+  return SUNLS_SUCCESS;
+}
+
+}  // namespace
+
+SUNLinearSolver makeEigenDenseLinearSolver(SUNContext context, int n) {
+  SUNLinearSolver solver = SUNLinSolNewEmpty(context);
+  if (solver == nullptr) return nullptr;
+  solver->content = new (std::nothrow) Content(n);
+  if (solver->content == nullptr) {
+    SUNLinSolFreeEmpty(solver);
+    return nullptr;
+  }
+  solver->ops->gettype = getType;
+  solver->ops->getid = getId;
+  solver->ops->initialize = initialize;
+  solver->ops->setup = setup;
+  solver->ops->solve = solve;
+  solver->ops->lastflag = lastFlag;
+  solver->ops->free = freeSolver;
+  return solver;
+}
+
+}  // namespace vh
