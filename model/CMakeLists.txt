@@ -17,6 +17,10 @@ add_library(vh_model STATIC
   plant/standing_posture.cpp
   control/joint_posture.cpp
   simulation/plant_simulator.cpp
+  simulation/closed_loop.cpp
+  simulation/scenario.cpp
+  control/motion_constraint.cpp
+  control/controller.cpp
 )
 target_include_directories(vh_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vh_model PUBLIC Eigen3::Eigen vh_solver PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML)

@@ -1,0 +1,68 @@
+// Runs one of the paper's scenarios in closed loop and writes its time series as CSV.
+//
+//   vh_run_scenario front|right|ground [--no-constraint] [--duration S] [--out FILE]
+//                   [--record-qp FILE] [--urdf FILE]
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "multibody/urdf_loader.hpp"
+#include "simulation/scenario.hpp"
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !vh::scenarioFromName(argv[1])) {
+    std::fprintf(stderr,
+                 "usage: %s front|right|ground [--no-constraint] [--duration S] [--out FILE] "
+                 "[--record-qp FILE] [--urdf FILE]\n",
+                 argv[0]);
+    return 2;
+  }
+  vh::ScenarioOptions options;
+  options.scenario = *vh::scenarioFromName(argv[1]);
+  std::string out_path, qp_path, urdf = VH_DEFAULT_URDF;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (arg == "--no-constraint") {
+      options.constraint = false;
+    } else if (arg == "--duration" && has_value) {
+      options.duration = std::stod(argv[++i]);
+    } else if (arg == "--out" && has_value) {
+      out_path = argv[++i];
+    } else if (arg == "--record-qp" && has_value) {
+      qp_path = argv[++i];
+    } else if (arg == "--urdf" && has_value) {
+      urdf = argv[++i];
+    } else {
+      std::fprintf(stderr, "%s: unknown or incomplete option '%s'\n", argv[0], arg.c_str());
+      return 2;
+    }
+  }
+  try {
+    const vh::Plant plant(vh::loadUrdfModel(urdf), vh::PlantParameters());
+    vh::ClosedLoop loop(plant, vh::ControllerParameters(), vh::PlantSimulatorOptions());
+    std::ofstream qp_file;
+    if (!qp_path.empty()) {
+      qp_file.open(qp_path, std::ios::binary);
+      options.qp_record = &qp_file;
+    }
+    const vh::ScenarioResult result = vh::runScenario(loop, options);
+    if (out_path.empty()) {
+      vh::writeScenarioCsv(result, std::cout);
+    } else {
+      std::ofstream out(out_path);
+      vh::writeScenarioCsv(result, out);
+    }
+    if (!result.ok) {
+      std::fprintf(stderr, "%s: integration failed: %s\n", argv[0], result.message.c_str());
+      return 1;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,207 @@
+#include "control/controller.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "dynamics/center_of_mass.hpp"
+#include "dynamics/configuration.hpp"
+#include "dynamics/energy.hpp"
+#include "dynamics/jacobians.hpp"
+#include "dynamics/rnea.hpp"
+
+namespace vh {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+Eigen::VectorXd unitQuaternionConfiguration(const Plant& plant, const Eigen::Ref<const Eigen::VectorXd>& y) {
+  Eigen::VectorXd q = y.segment(plant.layout.q, plant.model.nq);
+  q.segment<4>(3).normalize();
+  return q;
+}
+
+// Unit inward normals of the 4 faces of the linearized friction cone of f (ground on the VH):
+// n . f >= 0 keeps f inside, with edges at +-mu around the normal (eq. 2c).
+std::array<Eigen::Vector3d, 4> frictionFaceNormals(double mu) {
+  const double s = 1.0 / std::sqrt(1.0 + mu * mu);
+  return {Eigen::Vector3d(-s, 0.0, mu * s), Eigen::Vector3d(s, 0.0, mu * s), Eigen::Vector3d(0.0, -s, mu * s),
+          Eigen::Vector3d(0.0, s, mu * s)};
+}
+
+}  // namespace
+
+Controller::Controller(const Plant& plant_, const ControllerParameters& parameters, const Eigen::VectorXd& y0)
+    : plant(plant_),
+      params(parameters),
+      lhand_frame(plant_.model.frameId("lhand")),
+      rhand_frame(plant_.model.frameId("rhand")),
+      root_frame(plant_.model.frameId(plant_.model.body_names[0])) {
+  const Model& model = plant.model;
+  Data data(model);
+  const Eigen::VectorXd q = unitQuaternionConfiguration(plant, y0);
+  forwardKinematics(model, data, q);
+  updateFramePlacements(model, data);
+  lhand_orientation = data.oMf[lhand_frame].R;
+  rhand_orientation = data.oMf[rhand_frame].R;
+  pelvis_orientation = data.oMi[0].R;
+  initial_targets.lhand = data.oMf[lhand_frame].p;
+  initial_targets.rhand = data.oMf[rhand_frame].p;
+  initial_targets.com = centerOfMass(model, data, q);
+  posture = q.tail(model.nActuated());
+  posture_gains = postureGainsFromInertia(model, data, q, params.posture_frequency, 1.0);
+}
+
+ControllerData::ControllerData(const Controller& controller)
+    : dyn(controller.plant.model),
+      q(controller.plant.model.nq),
+      v(controller.plant.model.nv),
+      J_lhand(Matrix6x::Zero(6, controller.plant.model.nv)),
+      J_rhand(Matrix6x::Zero(6, controller.plant.model.nv)),
+      J_root(Matrix6x::Zero(6, controller.plant.model.nv)),
+      qp(QpLayout::kSize, QpLayout::kEqualities, QpLayout::kFrictionFaces),
+      y(Eigen::VectorXd::Zero(QpLayout::kSize)),
+      y_feasible(Eigen::VectorXd::Zero(QpLayout::kSize)),
+      generalized(Eigen::VectorXd::Zero(controller.plant.model.nv)),
+      posture_torque(Eigen::VectorXd::Zero(controller.plant.model.nActuated())) {
+  for (auto& J : J_contacts) J = Matrix6x::Zero(6, controller.plant.model.nv);
+  // The fixed parts of the QP: friction faces (eq. 2c), bounds (eq. 2d), b_eq = 0.
+  const ControllerParameters& p = controller.params;
+  QpProblem& problem = qp.problem();
+  problem.b_eq.setZero();
+  problem.A_in.setZero();
+  const std::array<Eigen::Vector3d, 4> faces = frictionFaceNormals(p.friction);
+  const double contact_scale = 1.0 / std::sqrt(p.weight_contact);
+  for (int j = 0; j < kContactCount; ++j) {
+    for (int i = 0; i < 4; ++i) {
+      // n . f >= d_c with f = -F_c  <=>  n . F_c <= -d_c, in the scaled variable y = sqrt(w) F_c.
+      problem.A_in.block<1, 3>(4 * j + i, QpLayout::kContacts + 3 * j) = contact_scale * faces[i].transpose();
+      problem.b_in[4 * j + i] = -p.contact_margin;
+    }
+  }
+  const auto bound = [&](int first, int size, double limit, double weight) {
+    problem.lower.segment(first, size).setConstant(-limit * std::sqrt(weight));
+    problem.upper.segment(first, size).setConstant(limit * std::sqrt(weight));
+  };
+  bound(QpLayout::kCom, 3, p.wrench_force_bound, p.weight_com);
+  for (int block : {QpLayout::kLhand, QpLayout::kRhand}) {
+    bound(block, 3, p.wrench_force_bound, p.weight_hand);
+    bound(block + 3, 3, p.wrench_moment_bound, p.weight_hand);
+  }
+  bound(QpLayout::kWaist, 3, p.wrench_moment_bound, p.weight_waist);
+  problem.lower.segment(QpLayout::kContacts, QpLayout::kSize - QpLayout::kContacts).setConstant(-kInfinity);
+  problem.upper.segment(QpLayout::kContacts, QpLayout::kSize - QpLayout::kContacts).setConstant(kInfinity);
+}
+
+void computeControl(const Controller& controller, ControllerData& data, const Eigen::Ref<const Eigen::VectorXd>& y,
+                    const ControllerTargets& targets, bool constraint_enabled, ControllerOutput& out) {
+  const Plant& plant = controller.plant;
+  const Model& model = plant.model;
+  const ControllerParameters& p = controller.params;
+  const int n = model.nActuated();
+  Data& dyn = data.dyn;
+  data.q = y.segment(plant.layout.q, model.nq);
+  data.q.segment<4>(3).normalize();
+  data.v = y.segment(plant.layout.v, model.nv);
+
+  // Kinematics and dynamics terms at this instant.
+  out.kinetic_energy = kineticEnergy(model, dyn, data.q, data.v);
+  const Eigen::VectorXd& g = computeGeneralizedGravity(model, dyn, data.q);
+  jacobianCenterOfMass(model, dyn, data.q);  // also the joint Jacobians
+  updateFramePlacements(model, dyn);
+  frameJacobian(model, dyn, controller.lhand_frame, data.J_lhand);
+  frameJacobian(model, dyn, controller.rhand_frame, data.J_rhand);
+  frameJacobian(model, dyn, controller.root_frame, data.J_root);
+  for (int j = 0; j < kContactCount; ++j) frameJacobian(model, dyn, plant.contact_frames[j], data.J_contacts[j]);
+  out.com = dyn.com;
+  out.com_velocity.noalias() = dyn.Jcom * data.v;
+  const Vector6 lhand_velocity = data.J_lhand * data.v;
+  const Vector6 rhand_velocity = data.J_rhand * data.v;
+  const Eigen::Vector3d pelvis_rate = data.J_root.bottomRows<3>() * data.v;
+  const SE3& lhand = dyn.oMf[controller.lhand_frame];
+  const SE3& rhand = dyn.oMf[controller.rhand_frame];
+
+  // Motion constraint (eq. 13-17): the hands and the posture spring are the low-priority set.
+  const LowPriorityTarget low[2] = {{lhand.p, targets.lhand, p.hand_kp}, {rhand.p, targets.rhand, p.hand_kp}};
+  const auto posture_error = controller.posture - data.q.tail(n);
+  const double posture_potential = 0.5 * posture_error.dot(controller.posture_gains.stiffness.cwiseProduct(posture_error));
+  out.constraint = motionConstraint(out.kinetic_energy, dyn.com, targets.com, p.com_kp, p.domain_radius, low, 2,
+                                    posture_potential, constraint_enabled);
+  const double alpha = out.constraint.alpha;
+  out.lhand = lhand.p;
+  out.rhand = rhand.p;
+  out.posture_reference = data.q.tail(n) + alpha * posture_error;
+  out.lhand_constrained = shrunkTarget(low[0], alpha);
+  out.rhand_constrained = shrunkTarget(low[1], alpha);
+
+  // Desired task wrenches, W^d = K delta(H^d, H) - B V with V^d = 0 (eq. 3, 7).
+  const Eigen::Vector3d com_force = p.com_kp * (targets.com - dyn.com) - p.com_kd * out.com_velocity;
+  const auto handWrench = [&](const SE3& hand, const Eigen::Vector3d& target, const Matrix3& orientation,
+                              const Vector6& velocity) {
+    Vector6 w;
+    w.head<3>() = p.hand_kp * (target - hand.p) - p.hand_kd * velocity.head<3>();
+    w.tail<3>() = p.hand_kp_rot * log3(orientation * hand.R.transpose()) - p.hand_kd_rot * velocity.tail<3>();
+    return w;
+  };
+  const Vector6 lhand_wrench = handWrench(lhand, out.lhand_constrained, controller.lhand_orientation, lhand_velocity);
+  const Vector6 rhand_wrench = handWrench(rhand, out.rhand_constrained, controller.rhand_orientation, rhand_velocity);
+  const Eigen::Vector3d waist_moment =
+      p.waist_kp * log3(controller.pelvis_orientation * dyn.oMi[0].R.transpose()) - p.waist_kd * pelvis_rate;
+
+  // The QP (eq. 2) in y = sqrt(w) x, so that the Hessian is the identity.
+  QpProblem& problem = data.qp.problem();
+  const double s_com = std::sqrt(p.weight_com), s_hand = std::sqrt(p.weight_hand),
+               s_waist = std::sqrt(p.weight_waist), s_contact = std::sqrt(p.weight_contact),
+               s_gravity = std::sqrt(p.weight_gravity);
+  problem.target.setZero();
+  problem.target.segment<3>(QpLayout::kCom) = s_com * com_force;
+  problem.target.segment<6>(QpLayout::kLhand) = s_hand * lhand_wrench;
+  problem.target.segment<6>(QpLayout::kRhand) = s_hand * rhand_wrench;
+  problem.target.segment<3>(QpLayout::kWaist) = s_waist * waist_moment;
+  problem.target.segment<6>(QpLayout::kGravity) = s_gravity * g.head<6>();
+  // Root equilibrium (eq. 2b): J_com^T F_com + sum J_t^T W_t + sum J_c^T F_c + gamma = 0, root rows.
+  auto& A = problem.A_eq;
+  A.middleCols<3>(QpLayout::kCom) = dyn.Jcom.leftCols<6>().transpose() / s_com;
+  A.middleCols<6>(QpLayout::kLhand) = data.J_lhand.leftCols<6>().transpose() / s_hand;
+  A.middleCols<6>(QpLayout::kRhand) = data.J_rhand.leftCols<6>().transpose() / s_hand;
+  A.middleCols<3>(QpLayout::kWaist) = data.J_root.bottomLeftCorner<3, 6>().transpose() / s_waist;
+  for (int j = 0; j < kContactCount; ++j)
+    A.middleCols<3>(QpLayout::kContacts + 3 * j) = data.J_contacts[j].topLeftCorner<3, 6>().transpose() / s_contact;
+  A.middleCols<6>(QpLayout::kGravity) = Eigen::Matrix<double, 6, 6>::Identity() / s_gravity;
+
+  out.qp = data.qp.solve(data.y);
+  out.fallback = out.qp.status != QpStatus::kSolved;
+  if (out.fallback) {
+    data.y = data.y_feasible;  // restart the next period from the last good point
+  } else {
+    data.y_feasible = data.y;
+  }
+  const Eigen::VectorXd& x = data.y_feasible;
+
+  // Torques (eq. 5): the actuated rows of the generalized forces of the optimal wrenches and
+  // contact forces, plus the actuated gravity entries (their optimum is exactly g_act).
+  data.generalized.setZero();
+  for (int j = 0; j < kContactCount; ++j) {
+    out.contact_forces[j] = x.segment<3>(QpLayout::kContacts + 3 * j) / s_contact;
+    data.generalized.noalias() += data.J_contacts[j].topRows<3>().transpose() * out.contact_forces[j];
+  }
+  if (!out.fallback) {
+    out.com_force = x.segment<3>(QpLayout::kCom) / s_com;
+    out.lhand_wrench = x.segment<6>(QpLayout::kLhand) / s_hand;
+    out.rhand_wrench = x.segment<6>(QpLayout::kRhand) / s_hand;
+    const Eigen::Vector3d waist = x.segment<3>(QpLayout::kWaist) / s_waist;
+    data.generalized.noalias() += dyn.Jcom.transpose() * out.com_force;
+    data.generalized.noalias() += data.J_lhand.transpose() * out.lhand_wrench;
+    data.generalized.noalias() += data.J_rhand.transpose() * out.rhand_wrench;
+    data.generalized.noalias() += data.J_root.bottomRows<3>().transpose() * waist;
+  } else {  // safe output: gravity compensation with the last feasible contact forces
+    out.com_force.setZero();
+    out.lhand_wrench.setZero();
+    out.rhand_wrench.setZero();
+  }
+  // Posture: the spring shrunk with the hands (low priority), the damping whole.
+  data.posture_torque = alpha * controller.posture_gains.stiffness.cwiseProduct(posture_error) -
+                        controller.posture_gains.damping.cwiseProduct(data.v.tail(n));
+  out.tau = data.generalized.tail(n) + g.tail(n) + data.posture_torque;
+}
+
+}  // namespace vh

@@ -1,0 +1,52 @@
+// Parameters of the energy-based two-level prioritized controller (Liu et al., ROBIO 2011).
+// Published defaults from the ICRA 2011 companion paper; the unpublished ones are ours, with
+// the reason next to each.
+#pragma once
+
+namespace vh {
+
+struct ControllerParameters {
+  double period = 0.01;  // s, ROBIO 2011
+
+  // CoM task (high priority), 3-D force. Ours: 1000 N/m puts the CoM's own mode at
+  // sqrt(k / m) = 3.8 rad/s for 70 kg, slow against the 10 ms period; 500 N s/m is close to
+  // critical damping (2 sqrt(k m) = 529).
+  double com_kp = 1000.0;  // N/m
+  double com_kd = 500.0;   // N s/m
+  // Hand tasks (low priority), 6-D wrench: ICRA 2011.
+  double hand_kp = 400.0;     // N/m
+  double hand_kd = 40.0;      // N s/m
+  double hand_kp_rot = 2.0;   // N m/rad
+  double hand_kd_rot = 0.1;   // N m s/rad
+  // Waist (pelvis orientation) task, ICRA 2011 weight 1000. Gains ours: they hold the trunk
+  // upright against the hands' pull (100 N m/rad: 0.1 rad for 10 N m) and damp it about
+  // critically for the trunk's ~10 kg m^2 (2 sqrt(100 x 10) = 63).
+  double waist_kp = 100.0;  // N m/rad
+  double waist_kd = 10.0;   // N m s/rad
+  // Joint posture spring and damper (a weak task added to the torques): each joint gets this
+  // natural frequency, critically damped, with the inertia it sees (postureGainsFromInertia).
+  // Its spring potential is shrunk with the hands (it belongs to the low-priority set).
+  double posture_frequency = 4.0;  // rad/s
+
+  // QP weights (eq. 2): ICRA 2011.
+  double weight_com = 1e4;
+  double weight_hand = 2000.0;
+  double weight_waist = 1000.0;
+  double weight_contact = 1.0;
+  double weight_gravity = 1e5;
+
+  // Motion constraint (eq. 13-17): admissible sphere around the CoM target. Ours: 5 cm
+  // (DESIGN.md says to start there).
+  double domain_radius = 0.05;  // m
+  bool constraint_enabled = true;
+
+  // Contacts in the QP (eq. 2c): linearized friction cone with 4 faces, each face's normal
+  // component at least `contact_margin` (ours: 5 N, as DESIGN.md), and mu as the plant's.
+  double friction = 1.0;
+  double contact_margin = 5.0;  // N
+  // Task wrench bounds (eq. 2d), wide by default: forces in N, moments in N m.
+  double wrench_force_bound = 2000.0;
+  double wrench_moment_bound = 500.0;
+};
+
+}  // namespace vh

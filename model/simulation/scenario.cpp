@@ -1,0 +1,152 @@
+#include "simulation/scenario.hpp"
+
+#include <cstdint>
+#include <ostream>
+
+#include "dynamics/kinematics.hpp"
+
+namespace vh {
+
+std::optional<Scenario> scenarioFromName(const std::string& name) {
+  if (name == "front") return Scenario::kFront;
+  if (name == "right") return Scenario::kRight;
+  if (name == "ground") return Scenario::kGround;
+  return std::nullopt;
+}
+
+const char* scenarioName(Scenario scenario) {
+  switch (scenario) {
+    case Scenario::kFront: return "front";
+    case Scenario::kRight: return "right";
+    case Scenario::kGround: return "ground";
+  }
+  return "unknown";
+}
+
+ControllerTargets scenarioTargets(Scenario scenario, const ClosedLoop& loop) {
+  const Controller& c = loop.controller();
+  const Model& model = c.plant.model;
+  Data data(model);
+  Eigen::VectorXd q = loop.initialState().head(model.nq);
+  forwardKinematics(model, data, q);
+  updateFramePlacements(model, data);
+  const double shoulder_height = data.oMf[model.frameId("l_shoulder_flex_link")].p.z();
+  ControllerTargets t = c.initial_targets;
+  switch (scenario) {
+    case Scenario::kFront:
+      t.lhand = {t.com.x() + 2.0, t.lhand.y(), shoulder_height};
+      t.rhand = {t.com.x() + 2.0, t.rhand.y(), shoulder_height};
+      break;
+    case Scenario::kRight:
+      t.lhand = {t.lhand.x(), -2.0, shoulder_height};
+      t.rhand = {t.rhand.x(), -2.0, shoulder_height};
+      break;
+    case Scenario::kGround:
+      t.lhand = {t.com.x() + 0.35, t.lhand.y(), 0.05};
+      t.rhand = {t.com.x() + 0.35, t.rhand.y(), 0.05};
+      break;
+  }
+  return t;
+}
+
+namespace {
+
+template <class T>
+void writeRaw(std::ostream& out, const T& value) {
+  out.write(reinterpret_cast<const char*>(&value), sizeof(T));
+}
+
+void writeRowMajor(std::ostream& out, const Eigen::MatrixXd& m) {
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) writeRaw(out, m(i, j));
+}
+
+// One QP: int32 n, m_eq, m_in, status; then doubles: target (n), A_eq (m_eq x n, row-major),
+// b_eq, A_in (m_in x n), b_in, lower (n), upper (n), solution (n).
+void writeQpRecord(std::ostream& out, const QpProblem& p, const Eigen::VectorXd& solution, int status) {
+  for (std::int32_t v : {static_cast<std::int32_t>(p.target.size()), static_cast<std::int32_t>(p.b_eq.size()),
+                         static_cast<std::int32_t>(p.b_in.size()), static_cast<std::int32_t>(status)})
+    writeRaw(out, v);
+  writeRowMajor(out, p.target);
+  writeRowMajor(out, p.A_eq);
+  writeRowMajor(out, p.b_eq);
+  writeRowMajor(out, p.A_in);
+  writeRowMajor(out, p.b_in);
+  writeRowMajor(out, p.lower);
+  writeRowMajor(out, p.upper);
+  writeRowMajor(out, solution);
+}
+
+ScenarioRow sample(ClosedLoop& loop, const ControllerTargets& targets) {
+  const ControllerOutput& c = loop.lastControl();
+  PlantSimulator& plant = loop.plant();
+  ScenarioRow row;
+  row.time = loop.time();
+  row.com = c.com;
+  row.com_target = targets.com;
+  row.radius = loop.controller().params.domain_radius;
+  row.lhand_force = c.lhand_wrench.head<3>().norm();
+  row.rhand_force = c.rhand_wrench.head<3>().norm();
+  row.com_force = c.com_force.norm();
+  row.constraint = c.constraint;
+  row.kinetic_energy = c.kinetic_energy;
+  row.balance_error = plant.energyBalanceError();
+  for (int j = 0; j < kContactCount; ++j) row.normal_force[j] = plant.data().contacts[j].normal_force;
+  row.slip_max = plant.balance().slip_max;
+  row.fallen = plant.balance().fallen;
+  row.qp_status = static_cast<int>(c.qp.status);
+  row.qp_iterations = c.qp.iterations;
+  row.qp_stationarity = c.qp.stationarity_residual;
+  row.qp_equality = c.qp.equality_residual;
+  return row;
+}
+
+}  // namespace
+
+ScenarioResult runScenario(ClosedLoop& loop, const ScenarioOptions& options) {
+  loop.reset();
+  const ControllerTargets targets = scenarioTargets(options.scenario, loop);
+  ScenarioResult result;
+  const int periods = static_cast<int>(std::lround(options.duration / loop.period()));
+  result.rows.reserve(periods + 1);
+  for (int k = 0; k <= periods; ++k) {
+    loop.control(targets, options.constraint);
+    result.rows.push_back(sample(loop, targets));
+    if (options.qp_record && k % options.qp_record_every == 0) {
+      const ControllerData& d = loop.controlData();
+      writeQpRecord(*options.qp_record, d.qp.problem(), d.y,
+                    result.rows.back().qp_status);
+    }
+    if (k == periods) break;
+    const IntegrationStatus status = loop.advance();
+    if (!status.ok) {
+      result.ok = false;
+      result.message = status.message + " (t = " + std::to_string(status.t_reached) + ")";
+      break;
+    }
+  }
+  return result;
+}
+
+void writeScenarioCsv(const ScenarioResult& result, std::ostream& out) {
+  out << "time,com.x,com.y,com.z,target.com.x,target.com.y,target.com.z,domain.radius,com.distance,"
+         "force.lhand.norm,force.rhand.norm,force.com.norm,constraint.alpha,constraint.active,"
+         "energy.kinetic,energy.U_com,energy.U_hands,energy.U_hands_constrained,energy.theta1,"
+         "energy.bound,energy.balance_error";
+  for (int j = 1; j <= kContactCount; ++j) out << ",contact.fn[" << j << "]";
+  out << ",contact.slip_max,status.fallen,qp.status,qp.iterations,qp.stationarity,qp.equality\n";
+  out.precision(10);
+  for (const ScenarioRow& r : result.rows) {
+    out << r.time << ',' << r.com.x() << ',' << r.com.y() << ',' << r.com.z() << ',' << r.com_target.x() << ','
+        << r.com_target.y() << ',' << r.com_target.z() << ',' << r.radius << ',' << (r.com - r.com_target).norm()
+        << ',' << r.lhand_force << ',' << r.rhand_force << ',' << r.com_force << ',' << r.constraint.alpha << ','
+        << r.constraint.active << ',' << r.kinetic_energy << ',' << r.constraint.U_com << ',' << r.constraint.U_low
+        << ',' << r.constraint.U_low_constrained << ',' << r.constraint.theta1 << ',' << r.constraint.bound << ','
+        << r.balance_error;
+    for (double f : r.normal_force) out << ',' << f;
+    out << ',' << r.slip_max << ',' << r.fallen << ',' << r.qp_status << ',' << r.qp_iterations << ','
+        << r.qp_stationarity << ',' << r.qp_equality << '\n';
+  }
+}
+
+}  // namespace vh

@@ -1,0 +1,60 @@
+// The paper's acceptance scenarios (DESIGN.md): S1 front, S2 right, S3 ground, run in closed
+// loop for a duration, one row of results per control instant.
+#pragma once
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "simulation/closed_loop.hpp"
+
+namespace vh {
+
+enum class Scenario { kFront, kRight, kGround };
+
+std::optional<Scenario> scenarioFromName(const std::string& name);  // "front", "right", "ground"
+const char* scenarioName(Scenario scenario);
+
+// CoM target = the initial CoM. Hands: S1 2.0 m in front at shoulder height; S2 at y = -2.0 m
+// (to the right) at shoulder height; S3 on the ground (z = 0.05 m) 0.35 m in front. Each hand
+// keeps its own initial lateral (S1, S3) or forward (S2) coordinate.
+ControllerTargets scenarioTargets(Scenario scenario, const ClosedLoop& loop);
+
+struct ScenarioRow {
+  double time = 0.0;
+  Eigen::Vector3d com, com_target;
+  double radius = 0.0;
+  double lhand_force = 0.0, rhand_force = 0.0, com_force = 0.0;  // optimal task force norms
+  MotionConstraintResult constraint;
+  double kinetic_energy = 0.0, balance_error = 0.0;
+  std::array<double, kContactCount> normal_force{};
+  double slip_max = 0.0;
+  bool fallen = false;
+  int qp_status = 0;  // 0 solved, 1 inaccurate, 2 failed
+  int qp_iterations = 0;
+  double qp_stationarity = 0.0, qp_equality = 0.0;
+};
+
+struct ScenarioResult {
+  bool ok = true;          // false if the integration failed; rows hold what was computed
+  std::string message;
+  std::vector<ScenarioRow> rows;
+};
+
+struct ScenarioOptions {
+  Scenario scenario = Scenario::kFront;
+  bool constraint = true;
+  double duration = 10.0;
+  // Optional: every `qp_record_every`-th QP (problem and solution) written to this stream,
+  // in the layout of writeQpRecord.
+  std::ostream* qp_record = nullptr;
+  int qp_record_every = 5;
+};
+
+ScenarioResult runScenario(ClosedLoop& loop, const ScenarioOptions& options);
+
+// The rows as CSV with a header line (the column names are the FMU's output names).
+void writeScenarioCsv(const ScenarioResult& result, std::ostream& out);
+
+}  // namespace vh

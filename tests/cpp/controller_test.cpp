@@ -1,0 +1,179 @@
+// The energy-based two-level controller: the motion constraint's algebra, standing still, and
+// the paper's scenarios (acceptance; each scenario runs once per test binary, 10 s).
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "model_fixture.hpp"
+#include "simulation/scenario.hpp"
+
+namespace vh::test {
+namespace {
+
+TEST(MotionConstraint, ShrinksAllLowTargetsByOneAlphaToTheBound) {
+  const Eigen::Vector3d com(0, 0, 1), com_target(0.01, 0, 1);
+  const LowPriorityTarget low[2] = {{{0, 0.2, 1}, {2, 0.2, 1.4}, 400.0}, {{0, -0.2, 1}, {2, -0.2, 1.4}, 400.0}};
+  const double E = 0.1;
+  const MotionConstraintResult r = motionConstraint(E, com, com_target, 1000.0, 0.05, low, 2, 0.0, true);
+  EXPECT_NEAR(r.U_com, 0.5 * 1000.0 * 1e-4, 1e-12);
+  EXPECT_NEAR(r.U_com_max, 0.5 * 1000.0 * 0.0025, 1e-12);
+  EXPECT_NEAR(r.bound, r.U_com_max - E - r.U_com, 1e-12);
+  ASSERT_TRUE(r.active);
+  EXPECT_NEAR(r.alpha, std::sqrt(r.bound / r.U_low), 1e-12);
+  EXPECT_NEAR(r.U_low_constrained, r.bound, 1e-12) << "shrunk targets sit exactly on the bound";
+  const Eigen::Vector3d shrunk = shrunkTarget(low[0], r.alpha);
+  EXPECT_NEAR(0.5 * 400.0 * (shrunk - low[0].position).squaredNorm() * 2.0, r.bound, 1e-12);
+}
+
+TEST(MotionConstraint, InactiveDoneDisabledAndExhausted) {
+  const Eigen::Vector3d c(0, 0, 1);
+  const LowPriorityTarget near[1] = {{{0, 0, 1}, {0.001, 0, 1}, 400.0}};
+  EXPECT_EQ(motionConstraint(0.0, c, c, 1000.0, 0.05, near, 1, 0.0, true).alpha, 1.0) << "within the bound";
+  const LowPriorityTarget done[1] = {{{0, 0, 1}, {0, 0, 1}, 400.0}};
+  EXPECT_EQ(motionConstraint(5.0, c, c, 1000.0, 0.05, done, 1, 0.0, true).alpha, 1.0) << "low tasks done";
+  const LowPriorityTarget far[1] = {{{0, 0, 1}, {2, 0, 1}, 400.0}};
+  EXPECT_EQ(motionConstraint(0.0, c, c, 1000.0, 0.05, far, 1, 0.0, false).alpha, 1.0) << "disabled";
+  const MotionConstraintResult exhausted = motionConstraint(10.0, c, c, 1000.0, 0.05, far, 1, 0.0, true);
+  EXPECT_LT(exhausted.bound, 0.0);
+  EXPECT_EQ(exhausted.alpha, 0.0) << "no energy left: the hands hold still";
+}
+
+// One closed-loop run per (scenario, constraint), shared by the tests below.
+struct Run {
+  ScenarioResult result;
+  double wall_seconds = 0.0;
+};
+
+const Run& scenarioRun(Scenario scenario, bool constraint) {
+  static std::map<std::pair<int, bool>, std::unique_ptr<Run>> runs;
+  auto& slot = runs[{static_cast<int>(scenario), constraint}];
+  if (!slot) {
+    static const Plant plant(virtualHuman(), PlantParameters());
+    ClosedLoop loop(plant, ControllerParameters(), PlantSimulatorOptions());
+    slot = std::make_unique<Run>();
+    ScenarioOptions options;
+    options.scenario = scenario;
+    options.constraint = constraint;
+    const auto start = std::chrono::steady_clock::now();
+    slot->result = runScenario(loop, options);
+    slot->wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("[scenario %s %s: %.2f s wall for %.1f s, %s]\n", scenarioName(scenario),
+                constraint ? "constrained" : "unconstrained", slot->wall_seconds, options.duration,
+                slot->result.ok ? "ok" : slot->result.message.c_str());
+  }
+  return *slot;
+}
+
+double maxCoMExcursion(const ScenarioResult& r) {
+  double m = 0.0;
+  for (const ScenarioRow& row : r.rows) m = std::max(m, (row.com - row.com_target).norm());
+  return m;
+}
+
+double meanHandForce(const ScenarioResult& r) {
+  double sum = 0.0;
+  for (const ScenarioRow& row : r.rows) sum += 0.5 * (row.lhand_force + row.rhand_force);
+  return sum / static_cast<double>(r.rows.size());
+}
+
+class ConstrainedScenario : public ::testing::TestWithParam<Scenario> {};
+
+TEST_P(ConstrainedScenario, CoMStaysInTheSphereWithoutFallOrSlip) {
+  const ScenarioResult& r = scenarioRun(GetParam(), true).result;
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(r.rows.size(), 1001u);
+  double min_normal = 1e300;
+  for (const ScenarioRow& row : r.rows) {
+    ASSERT_LE((row.com - row.com_target).norm(), row.radius) << "t = " << row.time;
+    ASSERT_FALSE(row.fallen) << "t = " << row.time;
+    for (double f : row.normal_force) min_normal = std::min(min_normal, f);
+  }
+  EXPECT_GT(min_normal, 0.0);
+  EXPECT_LT(r.rows.back().slip_max, 5e-3);
+  std::printf("max CoM excursion %.4f m (radius %.3f), min normal force %.1f N, slip %.2e m\n", maxCoMExcursion(r),
+              r.rows.back().radius, min_normal, r.rows.back().slip_max);
+}
+
+TEST_P(ConstrainedScenario, EnergyBoundHoldsAtEveryInstant) {
+  // eq. 16: U_com + sum U_low(shrunk) <= U_com_max - E, whenever there is energy left.
+  const ScenarioResult& r = scenarioRun(GetParam(), true).result;
+  ASSERT_TRUE(r.ok) << r.message;
+  for (const ScenarioRow& row : r.rows) {
+    const MotionConstraintResult& c = row.constraint;
+    if (c.bound >= 0.0)
+      ASSERT_LE(c.U_low_constrained, c.bound * (1.0 + 1e-12) + 1e-15) << "t = " << row.time;
+    else
+      ASSERT_EQ(c.U_low_constrained, 0.0) << "t = " << row.time;
+  }
+}
+
+TEST_P(ConstrainedScenario, QpsSolvedWithSmallKktResiduals) {
+  const ScenarioResult& r = scenarioRun(GetParam(), true).result;
+  int worst_iterations = 0;
+  double worst_stationarity = 0.0, worst_equality = 0.0;
+  for (const ScenarioRow& row : r.rows) {
+    ASSERT_EQ(row.qp_status, 0) << "t = " << row.time;
+    worst_iterations = std::max(worst_iterations, row.qp_iterations);
+    worst_stationarity = std::max(worst_stationarity, row.qp_stationarity);
+    worst_equality = std::max(worst_equality, row.qp_equality);
+  }
+  EXPECT_LT(worst_stationarity, 1e-6);
+  EXPECT_LT(worst_equality, 1e-8);
+  std::printf("QP: at most %d iterations, stationarity %.1e, equality %.1e\n", worst_iterations,
+              worst_stationarity, worst_equality);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, ConstrainedScenario,
+                         ::testing::Values(Scenario::kFront, Scenario::kRight, Scenario::kGround),
+                         [](const auto& info) { return std::string(scenarioName(info.param)); });
+
+class UnconstrainedScenario : public ::testing::TestWithParam<Scenario> {};
+
+TEST_P(UnconstrainedScenario, CoMLeavesTheSphere) {
+  // The paper's Fig. 6 and 7: without the constraint the out-of-reach hands pull the CoM out.
+  const ScenarioResult& r = scenarioRun(GetParam(), false).result;
+  bool fell = false;
+  for (const ScenarioRow& row : r.rows) fell = fell || row.fallen;
+  std::printf("unconstrained: max CoM excursion %.3f m, fell: %s, integration %s\n", maxCoMExcursion(r),
+              fell ? "yes" : "no", r.ok ? "ok" : r.message.c_str());
+  EXPECT_GT(maxCoMExcursion(r), r.rows.front().radius);
+}
+
+TEST_P(UnconstrainedScenario, ConstrainedHandForceIsAtMostAThird) {
+  const double constrained = meanHandForce(scenarioRun(GetParam(), true).result);
+  const double unconstrained = meanHandForce(scenarioRun(GetParam(), false).result);
+  std::printf("mean hand force: constrained %.2f N, unconstrained %.2f N (ratio %.3f)\n", constrained,
+              unconstrained, constrained / unconstrained);
+  EXPECT_LE(constrained, unconstrained / 3.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, UnconstrainedScenario, ::testing::Values(Scenario::kFront, Scenario::kRight),
+                         [](const auto& info) { return std::string(scenarioName(info.param)); });
+
+TEST(StandingStill, TenSecondsWithTargetsAtTheInitialPose) {
+  const Plant plant(virtualHuman(), PlantParameters());
+  ClosedLoop loop(plant, ControllerParameters(), PlantSimulatorOptions());
+  const ControllerTargets targets = loop.controller().initial_targets;
+  const Eigen::Vector3d com0 = targets.com;
+  const double weight = plant.model.total_mass * 9.81;
+  double worst_com = 0.0, worst_weight_error = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    const ControllerOutput& c = loop.control(targets, true);
+    ASSERT_EQ(c.qp.status, QpStatus::kSolved) << "t = " << loop.time();
+    double support = 0.0;  // the ground's push on the VH: -F_c
+    for (const auto& f : c.contact_forces) support -= f.z();
+    worst_weight_error = std::max(worst_weight_error, std::abs(support - weight) / weight);
+    worst_com = std::max(worst_com, (c.com - com0).norm());
+    const IntegrationStatus status = loop.advance();
+    ASSERT_TRUE(status.ok) << status.message;
+  }
+  EXPECT_LT(worst_com, 1e-3);
+  EXPECT_LT(worst_weight_error, 1e-3);
+  EXPECT_FALSE(loop.plant().balance().fallen);
+  std::printf("standing 10 s: CoM moved %.2e m, QP support vs weight %.2e relative\n", worst_com, worst_weight_error);
+}
+
+}  // namespace
+}  // namespace vh::test
