@@ -104,6 +104,11 @@ struct LeastDistanceQpSolver::Impl {
         m_eq(m_eq),
         m_in(m_in),
         options(options),
+        shifted_b_eq(m_eq),
+        shifted_b_in(m_in),
+        shifted_lower(n),
+        shifted_upper(n),
+        z(n),
         residual(n),
         equality_values(m_eq),
         slack(m_in),
@@ -181,6 +186,13 @@ struct LeastDistanceQpSolver::Impl {
   nlopt_opt opt = nullptr;
   int evaluations = 0;
 
+  // NLopt works on z = y - y_d, with the constraints shifted to match: the unknown is then the
+  // correction the constraints force on the target, typically far smaller than y_d itself (the
+  // controller's scaled gravity entries are ~2e5), so that SLSQP's absolute accuracy is good
+  // relative to what it solves for. Sized in the constructor.
+  Eigen::VectorXd shifted_b_eq, shifted_b_in, shifted_lower, shifted_upper, z;
+  double scale = 1.0;
+
   // KKT check workspace, all sized in the constructor.
   Eigen::VectorXd residual;         // y - y_d.
   Eigen::VectorXd equality_values;  // A_eq y - b_eq.
@@ -200,11 +212,9 @@ double LeastDistanceQpSolver::Impl::Objective(unsigned dimension, const double* 
                                               void* data) {
   Impl& self = *static_cast<Impl*>(data);
   ++self.evaluations;
-  const Eigen::Map<const Eigen::VectorXd> y(x, dimension);
-  if (grad == nullptr) return 0.5 * (y - self.problem.target).squaredNorm();
-  Eigen::Map<Eigen::VectorXd> gradient(grad, dimension);
-  gradient = y - self.problem.target;
-  return 0.5 * gradient.squaredNorm();
+  const Eigen::Map<const Eigen::VectorXd> z(x, dimension);
+  if (grad != nullptr) Eigen::Map<Eigen::VectorXd>(grad, dimension) = z;
+  return 0.5 * z.squaredNorm();
 }
 
 void LeastDistanceQpSolver::Impl::Equalities(unsigned m, double* result, unsigned dimension,
@@ -213,7 +223,7 @@ void LeastDistanceQpSolver::Impl::Equalities(unsigned m, double* result, unsigne
   const Eigen::Map<const Eigen::VectorXd> y(x, dimension);
   Eigen::Map<Eigen::VectorXd> values(result, m);
   values.noalias() = self.problem.A_eq * y;
-  values -= self.problem.b_eq;
+  values -= self.shifted_b_eq;
   if (grad != nullptr) RowMajorMatrixMap(grad, m, dimension) = self.problem.A_eq;
 }
 
@@ -224,7 +234,7 @@ void LeastDistanceQpSolver::Impl::Inequalities(unsigned m, double* result, unsig
   const Eigen::Map<const Eigen::VectorXd> y(x, dimension);
   Eigen::Map<Eigen::VectorXd> values(result, m);
   values.noalias() = self.problem.A_in * y;
-  values -= self.problem.b_in;
+  values -= self.shifted_b_in;
   if (grad != nullptr) RowMajorMatrixMap(grad, m, dimension) = self.problem.A_in;
 }
 
@@ -423,8 +433,25 @@ QpResult LeastDistanceQpSolver::solve(Eigen::Ref<Eigen::VectorXd> y) {
 
   if (!y.allFinite()) y = problem.target;
   y = y.cwiseMax(problem.lower).cwiseMin(problem.upper);
-  nlopt_result code = nlopt_set_lower_bounds(self.opt, problem.lower.data());
-  if (code == NLOPT_SUCCESS) code = nlopt_set_upper_bounds(self.opt, problem.upper.data());
+  self.shifted_b_eq = problem.b_eq;
+  self.shifted_b_eq.noalias() -= problem.A_eq * problem.target;
+  self.shifted_b_in = problem.b_in;
+  self.shifted_b_in.noalias() -= problem.A_in * problem.target;
+  self.shifted_lower = problem.lower - problem.target;  // infinite bounds stay infinite
+  self.shifted_upper = problem.upper - problem.target;
+  self.z = y - problem.target;
+  // Scale the shifted problem to O(1) (exact: it is homogeneous in z, b', bounds').
+  double scale = 1.0;
+  if (self.m_eq > 0) scale = std::max(scale, self.shifted_b_eq.cwiseAbs().maxCoeff());
+  if (self.m_in > 0) scale = std::max(scale, self.shifted_b_in.cwiseAbs().maxCoeff());
+  self.scale = scale;
+  self.shifted_b_eq /= scale;
+  self.shifted_b_in /= scale;
+  self.shifted_lower /= scale;
+  self.shifted_upper /= scale;
+  self.z /= scale;
+  nlopt_result code = nlopt_set_lower_bounds(self.opt, self.shifted_lower.data());
+  if (code == NLOPT_SUCCESS) code = nlopt_set_upper_bounds(self.opt, self.shifted_upper.data());
   if (code != NLOPT_SUCCESS) {
     result.status = QpStatus::kFailed;
     result.nlopt_code = code;
@@ -434,7 +461,8 @@ QpResult LeastDistanceQpSolver::solve(Eigen::Ref<Eigen::VectorXd> y) {
 
   self.evaluations = 0;
   double objective = kInf;
-  code = nlopt_optimize(self.opt, y.data(), &objective);
+  code = nlopt_optimize(self.opt, self.z.data(), &objective);
+  y = scale * self.z + problem.target;
   result.nlopt_code = code;
   result.iterations = self.evaluations;
   self.CheckKkt(y, result);
@@ -442,8 +470,11 @@ QpResult LeastDistanceQpSolver::solve(Eigen::Ref<Eigen::VectorXd> y) {
   const double tolerance = self.options.kkt_tolerance;
   const bool feasible =
       result.equality_residual <= tolerance && result.inequality_violation <= tolerance;
-  const bool kkt_holds =
-      feasible && result.stationarity_residual <= tolerance && result.complementarity <= tolerance;
+  // Complementarity is a product of a multiplier and a slack: judged relative to the largest
+  // multiplier (in the controller's scaled units they reach ~1e5 with slacks at rounding level).
+  const double multiplier_scale = 1.0 + (self.mu.size() > 0 ? self.mu.cwiseAbs().maxCoeff() : 0.0);
+  const bool kkt_holds = feasible && result.stationarity_residual <= tolerance &&
+                         result.complementarity <= tolerance * multiplier_scale;
   // NLOPT_ROUNDOFF_LIMITED often comes at a good point: the KKT check decides.
   const bool returned =
       (code > 0 && code != NLOPT_MAXEVAL_REACHED && code != NLOPT_MAXTIME_REACHED) ||

@@ -53,11 +53,17 @@ struct QpResult {
   // comes out negative is dropped from the active set and the fit redone, so a wrong sign shows up
   // here as an unexplained residual.
   double stationarity_residual = 0.0;
-  double complementarity = 0.0;  // max over inequalities and bounds of |mu_i * slack_i|.
+  // max over inequalities and bounds of |mu_i * slack_i|; kSolved needs it below
+  // kkt_tolerance * (1 + max |mu|), the other measures below kkt_tolerance.
+  double complementarity = 0.0;
   // Empty when kSolved (so that the control loop does not allocate); otherwise what went wrong.
   std::string message;
 };
 
+// NLopt works on the correction z = (y - y_d) / s with the constraints shifted and scaled to
+// match (s the largest shifted right-hand side): without that, SLSQP stalled at points far from
+// the optimum when y_d was ~1e5 and the correction ~1e4 (the controller's out-of-reach hands).
+//
 // Least-distance QP solved with NLopt's SLSQP (NLOPT_LD_SLSQP), whose BFGS model starts at, and
 // for this objective stays at, the exact Hessian (the identity): from any start point its first
 // QP subproblem is the whole problem, so it converges in a few evaluations.

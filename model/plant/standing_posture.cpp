@@ -13,8 +13,12 @@ Eigen::VectorXd standingPosture(const Model& model) {
       return name.size() == std::string(suffix).size() + 2 && name.compare(2, std::string::npos, suffix) == 0;
     };
     double angle = 0.0;
+    // Flat soles need -hip + knee - ankle = 0. Most of the knee's bend taken at the ankle leans
+    // the shanks forward, which moves the CoM about 3.5 cm ahead of the ankles, near the middle
+    // of the sole (heel -0.05 m, forefoot +0.13..0.15 m): every corner carries load.
     if (is("knee_flex")) angle = knee;
-    if (is("hip_flex") || is("ankle_flex")) angle = 0.5 * knee;  // -hip + knee - ankle = 0: flat sole
+    if (is("ankle_flex")) angle = 0.9 * knee;
+    if (is("hip_flex")) angle = 0.1 * knee;
     if (is("elbow_flex")) angle = 0.15;
     angles[model.idxV(i) - Model::kRootNv] = angle;
   }

@@ -26,8 +26,12 @@ ClosedLoop::ClosedLoop(const Plant& plant, const ControllerParameters& control, 
 
 void ClosedLoop::reset() {
   simulator_.reset(0.0, initial_state_);
+  // Seed the warm start and the fallback's "last feasible" contact forces with the standing
+  // solution (all targets at the initial pose), so that a QP failure in the very first period
+  // still falls back to forces that carry the weight.
   control_data_.y.setZero();
   control_data_.y_feasible.setZero();
+  computeControl(controller_, control_data_, initial_state_, controller_.initial_targets, true, output_);
 }
 
 const ControllerOutput& ClosedLoop::control(const ControllerTargets& targets, bool constraint_enabled) {
