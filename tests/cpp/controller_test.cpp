@@ -177,3 +177,52 @@ TEST(StandingStill, TenSecondsWithTargetsAtTheInitialPose) {
 
 }  // namespace
 }  // namespace vh::test
+
+namespace vh::test {
+namespace {
+
+TEST(EnergyStorage, DoesNotRiseBetweenInstantsWithHeldTargets) {
+  // The paper's argument (eq. 10-16): with the targets held over a period, the storage
+  // S = E + U_com + sum U_low(shrunk targets) cannot rise: the task damping dissipates and the
+  // contacts do no work while they hold. Checked between control instants of S1 (front), with
+  // the shrunk targets (hands and posture) of the period's start.
+  const Plant plant(virtualHuman(), PlantParameters());
+  const ControllerParameters params;
+  ClosedLoop loop(plant, params, PlantSimulatorOptions());
+  const ControllerTargets targets = scenarioTargets(Scenario::kFront, loop);
+  const Eigen::VectorXd& kp_posture = loop.controller().posture_gains.stiffness;
+  const int n = plant.model.nActuated();
+  double worst_rise = -1e300, scale = 0.0, worst_time = 0.0, worst_later = -1e300;
+  ControllerOutput held(n);
+  for (int k = 0; k < 1000; ++k) {
+    const ControllerOutput& c = loop.control(targets, true);
+    if (k > 0) {
+      // storage now, with the targets held since the last instant
+      const auto theta = loop.state().segment(Model::kRootNq, n);
+      const double posture = 0.5 * (held.posture_reference - theta).dot(kp_posture.cwiseProduct(held.posture_reference - theta));
+      const double now = c.kinetic_energy + c.constraint.U_com +
+                         0.5 * params.hand_kp * ((held.lhand_constrained - c.lhand).squaredNorm() +
+                                                 (held.rhand_constrained - c.rhand).squaredNorm()) +
+                         posture;
+      const double before = held.kinetic_energy + held.constraint.U_com + held.constraint.U_low_constrained;
+      if (now - before > worst_rise) worst_time = loop.time();
+      worst_rise = std::max(worst_rise, now - before);
+      if (k > 1) worst_later = std::max(worst_later, now - before);
+      scale = std::max(scale, before);
+    }
+    held = c;
+    ASSERT_TRUE(loop.advance().ok);
+  }
+  std::printf("storage: largest rise between instants %.3e J at t = %.2f s, after the first period %.3e J "
+              "(largest storage %.3f J, U_com_max %.3f J)\n",
+              worst_rise, worst_time, worst_later, scale, 0.5 * params.com_kp * params.domain_radius * params.domain_radius);
+  // Tolerance: 1 % of the admissible energy U_com_max (0.0125 J): what the sampled (zero-order
+  // hold) torques and the compliant contacts may add against the continuous-time argument.
+  // The first period, where the hand tasks switch on as a step, is the only one that rises
+  // (measured: 0.011 J); after it the storage must not rise by more than 1e-4 J.
+  EXPECT_LT(worst_rise, 0.01 * 0.5 * params.com_kp * params.domain_radius * params.domain_radius);
+  EXPECT_LT(worst_later, 1e-4);
+}
+
+}  // namespace
+}  // namespace vh::test
