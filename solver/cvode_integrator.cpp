@@ -314,6 +314,8 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& opt
   d.Check(CVodeSetMaxNumSteps(d.cvode_memory, options.max_steps), "CVodeSetMaxNumSteps");
   d.Check(CVodeSetMaxStep(d.cvode_memory, options.max_step), "CVodeSetMaxStep");
   d.Check(CVodeSetInitStep(d.cvode_memory, options.initial_step), "CVodeSetInitStep");
+  if (options.delta_gamma_max > 0.0)
+    d.Check(CVodeSetDeltaGammaMaxLSetup(d.cvode_memory, options.delta_gamma_max), "CVodeSetDeltaGammaMaxLSetup");
   d.Check(CVodeSetMaxOrd(d.cvode_memory, options.max_order), "CVodeSetMaxOrd");
   d.Check(CVodeSetLSetupFrequency(d.cvode_memory, options.lsetup_frequency),
           "CVodeSetLSetupFrequency");
@@ -322,6 +324,13 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& opt
 }
 
 CvodeIntegrator::~CvodeIntegrator() = default;
+
+void CvodeIntegrator::setInitialStep(double h) {
+  if (!(std::isfinite(h) && h >= 0.0))
+    throw std::invalid_argument("CvodeIntegrator::setInitialStep: h must be finite and >= 0, got " +
+                                std::to_string(h));
+  impl_->Check(CVodeSetInitStep(impl_->cvode_memory, h), "CVodeSetInitStep");
+}
 
 void CvodeIntegrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0) {
   Impl& d = *impl_;

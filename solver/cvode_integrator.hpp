@@ -19,6 +19,9 @@ struct IntegratorOptions {
   int max_order = 5;            // BDF order, 1..5.
   int lsetup_frequency = 0;     // Steps between linear solver setups; 0 = CVODE's default.
   int jac_eval_frequency = 0;   // Steps between Jacobian evaluations; 0 = CVODE's default.
+  // Relative change of gamma = h * (BDF coefficient) that triggers a new Newton matrix
+  // (CVodeSetDeltaGammaMaxLSetup); 0 = CVODE's default (0.3).
+  double delta_gamma_max = 0.0;
 };
 
 // Cumulative counters since construction, summed over every reset().
@@ -63,6 +66,10 @@ class CvodeIntegrator {
   // a recoverable failure (CVODE retries with a smaller step); one that persists in time ends the
   // integration with CV_REPTD_RHSFUNC_ERR and "non-finite" in the message.
   IntegrationStatus advance(double t_out, Eigen::Ref<Eigen::VectorXd> y);
+
+  // The first step after the next reset(); 0 lets CVODE estimate it. Throws
+  // std::invalid_argument if negative or not finite.
+  void setInitialStep(double h);
 
   // Scalar tolerances from now on (replaces atol_vector). Throws std::runtime_error if invalid.
   void setTolerances(double rtol, double atol);

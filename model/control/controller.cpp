@@ -1,5 +1,6 @@
 #include "control/controller.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -13,6 +14,15 @@ namespace vh {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+using Clock = std::chrono::steady_clock;
+
+// Adds the time since `mark` to `total` and moves the mark.
+void lap(Clock::time_point& mark, double& total) {
+  const Clock::time_point now = Clock::now();
+  total += std::chrono::duration<double>(now - mark).count();
+  mark = now;
+}
 
 Eigen::VectorXd unitQuaternionConfiguration(const Plant& plant, const Eigen::Ref<const Eigen::VectorXd>& y) {
   Eigen::VectorXd q = y.segment(plant.layout.q, plant.model.nq);
@@ -103,6 +113,10 @@ void computeControl(const Controller& controller, ControllerData& data, const Ei
   data.q.segment<4>(3).normalize();
   data.v = y.segment(plant.layout.v, model.nv);
 
+  ControllerTimings& timing = data.timings;
+  ++timing.calls;
+  Clock::time_point mark = Clock::now();
+
   // Kinematics and dynamics terms at this instant.
   out.kinetic_energy = kineticEnergy(model, dyn, data.q, data.v);
   const Eigen::VectorXd& g = computeGeneralizedGravity(model, dyn, data.q);
@@ -119,6 +133,8 @@ void computeControl(const Controller& controller, ControllerData& data, const Ei
   const Eigen::Vector3d pelvis_rate = data.J_root.bottomRows<3>() * data.v;
   const SE3& lhand = dyn.oMf[controller.lhand_frame];
   const SE3& rhand = dyn.oMf[controller.rhand_frame];
+
+  lap(mark, timing.kinematics);
 
   // Motion constraint (eq. 13-17): the hands and the posture spring are the low-priority set.
   const LowPriorityTarget low[2] = {{lhand.p, targets.lhand, p.hand_kp}, {rhand.p, targets.rhand, p.hand_kp}};
@@ -146,6 +162,8 @@ void computeControl(const Controller& controller, ControllerData& data, const Ei
   const Vector6 rhand_wrench = handWrench(rhand, out.rhand_constrained, controller.rhand_orientation, rhand_velocity);
   const Eigen::Vector3d waist_moment =
       p.waist_kp * log3(controller.pelvis_orientation * dyn.oMi[0].R.transpose()) - p.waist_kd * pelvis_rate;
+
+  lap(mark, timing.constraint);
 
   // The QP (eq. 2) in y = sqrt(w) x, so that the Hessian is the identity.
   QpProblem& problem = data.qp.problem();
@@ -176,6 +194,7 @@ void computeControl(const Controller& controller, ControllerData& data, const Ei
     data.y_feasible = data.y;
   }
   const Eigen::VectorXd& x = data.y_feasible;
+  lap(mark, timing.qp);
 
   // Torques (eq. 5): the actuated rows of the generalized forces of the optimal wrenches and
   // contact forces, plus the actuated gravity entries (their optimum is exactly g_act).
@@ -202,6 +221,7 @@ void computeControl(const Controller& controller, ControllerData& data, const Ei
   data.posture_torque = alpha * controller.posture_gains.stiffness.cwiseProduct(posture_error) -
                         controller.posture_gains.damping.cwiseProduct(data.v.tail(n));
   out.tau = data.generalized.tail(n) + g.tail(n) + data.posture_torque;
+  lap(mark, timing.torques);
 }
 
 }  // namespace vh

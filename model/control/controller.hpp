@@ -60,6 +60,15 @@ struct ControllerOutput {
   bool fallback = false;  // the QP failed: gravity compensation with the last feasible forces
 };
 
+// Wall time spent in each part of computeControl, summed over calls (for the benchmark).
+struct ControllerTimings {
+  double kinematics = 0.0;  // energies, gravity, CoM and frame Jacobians
+  double constraint = 0.0;  // task wrenches and the motion constraint
+  double qp = 0.0;          // filling and solving the QP
+  double torques = 0.0;     // eq. 5 and the posture
+  long calls = 0;
+};
+
 // Every buffer of one controller, allocated once.
 struct ControllerData {
   explicit ControllerData(const Controller& controller);
@@ -72,6 +81,7 @@ struct ControllerData {
   Eigen::VectorXd y_feasible;   // the last solution that passed the KKT check
   Eigen::VectorXd generalized;  // nv
   Eigen::VectorXd posture_torque;
+  ControllerTimings timings;
 };
 
 // One control period at plant state y (the plant's layout). Never throws for numerical

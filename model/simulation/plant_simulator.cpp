@@ -53,8 +53,10 @@ IntegrationStatus PlantSimulator::advance(double t_next, const PlantInputs& inpu
   inputs_.servo_stiffness = inputs.servo_stiffness;
   inputs_.servo_damping = inputs.servo_damping;
   inputs_.root_force = inputs.root_force;
-  if (options_.reinit_each_advance || (jump && !options_.continue_through_jumps))
+  if (options_.reinit_each_advance || (jump && !options_.continue_through_jumps)) {
+    integrator_.setInitialStep(0.0);  // CVODE's estimate: a hint from the last step measured no faster
     integrator_.reset(integrator_.time(), y_);
+  }
   const IntegrationStatus status = integrator_.advance(t_next, y_);
   evaluate();
   return status;

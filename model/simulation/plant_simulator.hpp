@@ -8,10 +8,20 @@
 
 namespace vh {
 
+// CVODE's settings for the plant: its own defaults, except that a new Newton matrix is formed
+// only when gamma changed by 100 % (CVODE: 30 %); with the torques jumping every 10 ms the
+// matrix set-ups (copy, I - gamma J, LU of 111 x 111) were a quarter of the plant's time
+// (tests/benchmarks/controller_benchmark.cpp: 8.6 -> 6.5 ms per period on S1).
+inline IntegratorOptions plantIntegratorDefaults() {
+  IntegratorOptions o;
+  o.delta_gamma_max = 1.0;
+  return o;
+}
+
 struct PlantSimulatorOptions {
   // rtol, and atol for positions and angles (velocities and energies get 100 atol) unless
   // integrator.atol_vector is given.
-  IntegratorOptions integrator;
+  IntegratorOptions integrator = plantIntegratorDefaults();
   bool analytic_jacobian = true;   // plantJacobian, else CVODE's difference quotients
   bool reinit_each_advance = false;     // restart CVODE at every control instant
   bool continue_through_jumps = false;  // keep CVODE's history when the inputs jump (fragile)
