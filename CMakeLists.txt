@@ -30,6 +30,13 @@ pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 
 set(VH_URDF "${CMAKE_SOURCE_DIR}/model/urdf/virtual_human.urdf")
 
+# An executable on the model that finds the URDF of the source tree by default.
+function(vh_model_executable name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE vh_model)
+  target_compile_definitions(${name} PRIVATE VH_DEFAULT_URDF="${VH_URDF}")
+endfunction()
+
 add_subdirectory(model)
 add_subdirectory(solver)
 add_subdirectory(examples)

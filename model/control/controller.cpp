@@ -38,6 +38,11 @@ std::array<Eigen::Vector3d, 4> frictionFaceNormals(double mu) {
           Eigen::Vector3d(0.0, s, mu * s)};
 }
 
+// Targets at the current positions: the tasks hold still.
+ControllerTargets held_targets(const Eigen::Vector3d& com, const Eigen::Vector3d& lhand, const Eigen::Vector3d& rhand) {
+  return {com, lhand, rhand};
+}
+
 }  // namespace
 
 Controller::Controller(const Plant& plant_, const ControllerParameters& parameters, const Eigen::VectorXd& y0)
@@ -136,11 +141,16 @@ void computeControl(const Controller& controller, ControllerData& data, const Ei
 
   lap(mark, timing.kinematics);
 
+  // A non-finite target (the FMU rejects them first) must not reach the torques: the hands
+  // and the CoM then hold where they are, and the QP is not called (fallback below).
+  const bool targets_finite = targets.com.allFinite() && targets.lhand.allFinite() && targets.rhand.allFinite();
+  const ControllerTargets& goal = targets_finite ? targets : held_targets(dyn.com, lhand.p, rhand.p);
+
   // Motion constraint (eq. 13-17): the hands and the posture spring are the low-priority set.
-  const LowPriorityTarget low[2] = {{lhand.p, targets.lhand, p.hand_kp}, {rhand.p, targets.rhand, p.hand_kp}};
+  const LowPriorityTarget low[2] = {{lhand.p, goal.lhand, p.hand_kp}, {rhand.p, goal.rhand, p.hand_kp}};
   const auto posture_error = controller.posture - data.q.tail(n);
   const double posture_potential = 0.5 * posture_error.dot(controller.posture_gains.stiffness.cwiseProduct(posture_error));
-  out.constraint = motionConstraint(out.kinetic_energy, dyn.com, targets.com, p.com_kp, p.domain_radius, low, 2,
+  out.constraint = motionConstraint(out.kinetic_energy, dyn.com, goal.com, p.com_kp, p.domain_radius, low, 2,
                                     posture_potential, constraint_enabled);
   const double alpha = out.constraint.alpha;
   out.lhand = lhand.p;
@@ -150,7 +160,7 @@ void computeControl(const Controller& controller, ControllerData& data, const Ei
   out.rhand_constrained = shrunkTarget(low[1], alpha);
 
   // Desired task wrenches, W^d = K delta(H^d, H) - B V with V^d = 0 (eq. 3, 7).
-  const Eigen::Vector3d com_force = p.com_kp * (targets.com - dyn.com) - p.com_kd * out.com_velocity;
+  const Eigen::Vector3d com_force = p.com_kp * (goal.com - dyn.com) - p.com_kd * out.com_velocity;
   const auto handWrench = [&](const SE3& hand, const Eigen::Vector3d& target, const Matrix3& orientation,
                               const Vector6& velocity) {
     Vector6 w;
@@ -186,7 +196,13 @@ void computeControl(const Controller& controller, ControllerData& data, const Ei
     A.middleCols<3>(QpLayout::kContacts + 3 * j) = data.J_contacts[j].topLeftCorner<3, 6>().transpose() / s_contact;
   A.middleCols<6>(QpLayout::kGravity) = Eigen::Matrix<double, 6, 6>::Identity() / s_gravity;
 
-  out.qp = data.qp.solve(data.y);
+  if (targets_finite) {
+    out.qp = data.qp.solve(data.y);
+  } else {
+    out.qp = QpResult();
+    out.qp.status = QpStatus::kFailed;
+    out.qp.message = "non-finite task target: QP skipped";
+  }
   out.fallback = out.qp.status != QpStatus::kSolved;
   if (out.fallback) {
     data.y = data.y_feasible;  // restart the next period from the last good point

@@ -104,6 +104,7 @@ PlantData::PlantData(const Plant& plant)
       force_rhs(Eigen::MatrixXd::Zero(plant.model.nv, plant.model.nq + plant.model.nv + 2 * kContactCount)),
       config_rate(Eigen::MatrixXd::Zero(plant.model.nq, plant.model.nv)),
       config_to_tangent(Eigen::MatrixXd::Zero(plant.model.nv, plant.model.nq)),
+      contact_scratch(Eigen::MatrixXd::Zero(3, plant.model.nv)),
       mass_llt(plant.model.nv) {
   for (auto& J : contact_jacobians) J = Matrix6x::Zero(6, plant.model.nv);
 }
@@ -208,15 +209,19 @@ int plantJacobian(const Plant& plant, PlantData& data, const PlantInputs& inputs
     frameJacobian(model, data.dyn, plant.contact_frames[j], Jc);
     const ContactResponse& c = data.contacts[j];
     const auto Jlin = Jc.topRows<3>();
-    data.stiffness.noalias() += Jlin.transpose() * (c.dforce_dposition * Jlin);
-    data.damping.noalias() += Jlin.transpose() * (c.dforce_dvelocity * Jlin);
+    Eigen::MatrixXd& scratch = data.contact_scratch;  // products through it: no temporaries
+    scratch.noalias() = c.dforce_dposition * Jlin;
+    data.stiffness.noalias() += Jlin.transpose() * scratch;
+    scratch.noalias() = c.dforce_dvelocity * Jlin;
+    data.damping.noalias() += Jlin.transpose() * scratch;
     data.force_rhs.middleCols<2>(nq + nv + 2 * j).noalias() = Jlin.transpose() * c.dforce_danchor;
     // Anchor rows.
     const int row = s.anchors + 2 * j;
     J.block<2, 2>(row, row) = c.danchor_danchor;
     const Eigen::Matrix<double, 2, 3> anchor_dposition =
         -c.danchor_danchor * Eigen::Matrix<double, 2, 3>::Identity();
-    J.block(row, s.q, 2, nq).noalias() = (anchor_dposition * Jlin) * data.config_to_tangent;
+    data.contact_scratch.topRows<2>().noalias() = anchor_dposition * Jlin;
+    J.block(row, s.q, 2, nq).noalias() = data.contact_scratch.topRows<2>() * data.config_to_tangent;
     J.block(row, s.v, 2, nv).noalias() = c.danchor_dvelocity * Jlin;
   }
   data.stiffness.diagonal().tail(n) -= inputs.servo_stiffness;

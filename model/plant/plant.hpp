@@ -59,6 +59,7 @@ struct PlantData {
   Eigen::MatrixXd force_rhs;           // nv x (nv + nv + 2 * contacts)
   Eigen::MatrixXd config_rate;         // nq x nv: q_dot = T(q) v
   Eigen::MatrixXd config_to_tangent;   // nv x nq: dq (tangent) from d(q numbers)
+  Eigen::MatrixXd contact_scratch;     // 3 x nv
   Eigen::LLT<Eigen::MatrixXd> mass_llt;
 };
 

@@ -2,6 +2,7 @@
 // the paper's scenarios (acceptance; each scenario runs once per test binary, 10 s).
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -222,6 +223,42 @@ TEST(EnergyStorage, DoesNotRiseBetweenInstantsWithHeldTargets) {
   // (measured: 0.011 J); after it the storage must not rise by more than 1e-4 J.
   EXPECT_LT(worst_rise, 0.01 * 0.5 * params.com_kp * params.domain_radius * params.domain_radius);
   EXPECT_LT(worst_later, 1e-4);
+}
+
+}  // namespace
+}  // namespace vh::test
+
+namespace vh::test {
+namespace {
+
+TEST(ControllerFailures, NonFiniteTargetFallsBackToFiniteGravityCompensation) {
+  const Plant plant(virtualHuman(), PlantParameters());
+  ClosedLoop loop(plant, ControllerParameters(), PlantSimulatorOptions());
+  ControllerTargets targets = loop.controller().initial_targets;
+  for (int k = 0; k < 5; ++k) ASSERT_TRUE(loop.step(targets, true).ok);
+  std::array<Eigen::Vector3d, kContactCount> feasible = loop.lastControl().contact_forces;
+  targets.lhand.x() = std::numeric_limits<double>::quiet_NaN();
+  const ControllerOutput& c = loop.control(targets, true);
+  EXPECT_TRUE(c.fallback);
+  EXPECT_EQ(c.qp.status, QpStatus::kFailed);
+  EXPECT_FALSE(c.qp.message.empty());
+  EXPECT_TRUE(c.tau.allFinite());
+  for (int j = 0; j < kContactCount; ++j) EXPECT_EQ(c.contact_forces[j], feasible[j]) << "last feasible forces";
+  ASSERT_TRUE(loop.advance().ok);
+  EXPECT_FALSE(loop.plant().balance().fallen);
+}
+
+TEST(ControllerFailures, InfeasibleQpIsDetectedAndTheTorquesStayFinite) {
+  // A friction margin no contact can meet (1e5 N per face): the QP cannot be solved.
+  ControllerParameters params;
+  params.contact_margin = 1e5;
+  const Plant plant(virtualHuman(), PlantParameters());
+  ClosedLoop loop(plant, params, PlantSimulatorOptions());
+  const ControllerOutput& c = loop.control(loop.controller().initial_targets, true);
+  EXPECT_NE(c.qp.status, QpStatus::kSolved);
+  EXPECT_TRUE(c.fallback);
+  EXPECT_FALSE(c.qp.message.empty());
+  EXPECT_TRUE(c.tau.allFinite());
 }
 
 }  // namespace
