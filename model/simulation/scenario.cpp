@@ -109,6 +109,7 @@ ScenarioResult runScenario(ClosedLoop& loop, const ScenarioOptions& options) {
   ScenarioResult result;
   const int periods = static_cast<int>(std::lround(options.duration / loop.period()));
   result.rows.reserve(periods + 1);
+  double fallen_at = -1.0;
   for (int k = 0; k <= periods; ++k) {
     loop.control(targets, options.constraint);
     result.rows.push_back(sample(loop, targets));
@@ -118,6 +119,10 @@ ScenarioResult runScenario(ClosedLoop& loop, const ScenarioOptions& options) {
                     result.rows.back().qp_status);
     }
     if (k == periods) break;
+    if (result.rows.back().fallen) {
+      if (fallen_at < 0.0) fallen_at = result.rows.back().time;
+      if (result.rows.back().time - fallen_at >= options.stop_after_fall) break;
+    }
     const IntegrationStatus status = loop.advance();
     if (!status.ok) {
       result.ok = false;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,9 @@ struct ScenarioOptions {
   Scenario scenario = Scenario::kFront;
   bool constraint = true;
   double duration = 10.0;
+  // Stop this long after the VH is seen fallen (a tumbling body is slow to integrate and tells
+  // nothing more); infinity runs the whole duration.
+  double stop_after_fall = std::numeric_limits<double>::infinity();
   // Optional: every `qp_record_every`-th QP (problem and solution) written to this stream,
   // in the layout of writeQpRecord.
   std::ostream* qp_record = nullptr;

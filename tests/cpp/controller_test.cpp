@@ -57,6 +57,7 @@ const Run& scenarioRun(Scenario scenario, bool constraint) {
     ScenarioOptions options;
     options.scenario = scenario;
     options.constraint = constraint;
+    options.stop_after_fall = 1.0;  // the unconstrained VH falls; 1 s of its fall is enough
     const auto start = std::chrono::steady_clock::now();
     slot->result = runScenario(loop, options);
     slot->wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -79,12 +80,15 @@ double meanHandForce(const ScenarioResult& r) {
   return sum / static_cast<double>(r.rows.size());
 }
 
+// One test per scenario (ctest runs every test in a process of its own: separate tests would
+// run the same 10 s scenario again).
 class ConstrainedScenario : public ::testing::TestWithParam<Scenario> {};
 
-TEST_P(ConstrainedScenario, CoMStaysInTheSphereWithoutFallOrSlip) {
+TEST_P(ConstrainedScenario, AcceptanceOfThePaper) {
   const ScenarioResult& r = scenarioRun(GetParam(), true).result;
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.rows.size(), 1001u);
+  // The CoM stays inside the sphere at every control instant, no fall, every contact loaded.
   double min_normal = 1e300;
   for (const ScenarioRow& row : r.rows) {
     ASSERT_LE((row.com - row.com_target).norm(), row.radius) << "t = " << row.time;
@@ -95,12 +99,7 @@ TEST_P(ConstrainedScenario, CoMStaysInTheSphereWithoutFallOrSlip) {
   EXPECT_LT(r.rows.back().slip_max, 5e-3);
   std::printf("max CoM excursion %.4f m (radius %.3f), min normal force %.1f N, slip %.2e m\n", maxCoMExcursion(r),
               r.rows.back().radius, min_normal, r.rows.back().slip_max);
-}
-
-TEST_P(ConstrainedScenario, EnergyBoundHoldsAtEveryInstant) {
-  // eq. 16: U_com + sum U_low(shrunk) <= U_com_max - E, whenever there is energy left.
-  const ScenarioResult& r = scenarioRun(GetParam(), true).result;
-  ASSERT_TRUE(r.ok) << r.message;
+  // eq. 16: U_com + sum U_low(shrunk) <= U_com_max - E whenever there is energy left.
   for (const ScenarioRow& row : r.rows) {
     const MotionConstraintResult& c = row.constraint;
     if (c.bound >= 0.0)
@@ -108,10 +107,7 @@ TEST_P(ConstrainedScenario, EnergyBoundHoldsAtEveryInstant) {
     else
       ASSERT_EQ(c.U_low_constrained, 0.0) << "t = " << row.time;
   }
-}
-
-TEST_P(ConstrainedScenario, QpsSolvedWithSmallKktResiduals) {
-  const ScenarioResult& r = scenarioRun(GetParam(), true).result;
+  // Every QP solved, with small KKT residuals.
   int worst_iterations = 0;
   double worst_stationarity = 0.0, worst_equality = 0.0;
   for (const ScenarioRow& row : r.rows) {
@@ -132,7 +128,7 @@ INSTANTIATE_TEST_SUITE_P(Paper, ConstrainedScenario,
 
 class UnconstrainedScenario : public ::testing::TestWithParam<Scenario> {};
 
-TEST_P(UnconstrainedScenario, CoMLeavesTheSphere) {
+TEST_P(UnconstrainedScenario, CoMLeavesTheSphereAndTheHandsPullThreeTimesHarder) {
   // The paper's Fig. 6 and 7: without the constraint the out-of-reach hands pull the CoM out.
   const ScenarioResult& r = scenarioRun(GetParam(), false).result;
   bool fell = false;
@@ -140,11 +136,10 @@ TEST_P(UnconstrainedScenario, CoMLeavesTheSphere) {
   std::printf("unconstrained: max CoM excursion %.3f m, fell: %s, integration %s\n", maxCoMExcursion(r),
               fell ? "yes" : "no", r.ok ? "ok" : r.message.c_str());
   EXPECT_GT(maxCoMExcursion(r), r.rows.front().radius);
-}
-
-TEST_P(UnconstrainedScenario, ConstrainedHandForceIsAtMostAThird) {
+  // The hand task force with the constraint, averaged over the run, is at most a third of it
+  // without (the unconstrained run averaged until 1 s after its fall, or until CVODE gave up).
   const double constrained = meanHandForce(scenarioRun(GetParam(), true).result);
-  const double unconstrained = meanHandForce(scenarioRun(GetParam(), false).result);
+  const double unconstrained = meanHandForce(r);
   std::printf("mean hand force: constrained %.2f N, unconstrained %.2f N (ratio %.3f)\n", constrained,
               unconstrained, constrained / unconstrained);
   EXPECT_LE(constrained, unconstrained / 3.0);
