@@ -40,9 +40,7 @@ bool insideConvexHull(const Eigen::Vector2d& p, const std::array<Eigen::Vector2d
   return true;
 }
 
-void BalanceMonitor::reset(const Plant& plant, const Eigen::Ref<const Eigen::VectorXd>& y0) {
-  (void)plant;
-  (void)y0;
+void BalanceMonitor::reset() {
   touched_.fill(false);
   status_ = BalanceStatus();
 }

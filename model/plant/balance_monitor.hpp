@@ -26,7 +26,7 @@ struct BalanceStatus {
 // latched: once fallen, always fallen until reset.
 class BalanceMonitor {
  public:
-  void reset(const Plant& plant, const Eigen::Ref<const Eigen::VectorXd>& y0);
+  void reset();
   // Needs evaluateContacts(plant, data, y) and the CoM in data.dyn.com at the same state.
   const BalanceStatus& update(const Plant& plant, const PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y);
   const BalanceStatus& status() const { return status_; }

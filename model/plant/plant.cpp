@@ -179,7 +179,6 @@ int plantJacobian(const Plant& plant, PlantData& data, const PlantInputs& inputs
   const Model& model = plant.model;
   const StateLayout& s = plant.layout;
   const int n = model.nActuated(), nq = s.nq, nv = s.nv;
-  const auto v = y.segment(s.v, nv);
   evaluateContacts(plant, data, y);
   J.setZero();
 
@@ -241,7 +240,6 @@ int plantJacobian(const Plant& plant, PlantData& data, const PlantInputs& inputs
   if (data.mass_llt.info() != Eigen::Success) return -1;
   data.mass_llt.solveInPlace(data.force_rhs);
   J.block(s.v, s.q, nv, nq + nv + 2 * kContactCount) = data.force_rhs;
-  (void)v;
   return J.allFinite() ? 0 : 1;
 }
 

@@ -33,7 +33,7 @@ void PlantSimulator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y
   y_ = y0;
   integrator_.reset(t0, y_);
   initial_energy_ = plantEnergies(plant_, data_, y_).total();
-  monitor_.reset(plant_, y_);
+  monitor_.reset();
   evaluate();
 }
 
