@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
     const vh::Vector3 com = vh::centerOfMass(model, data, q);
     std::printf("model          %s\n", path);
     std::printf("mass           %.3f kg\n", model.total_mass);
-    std::printf("bodies         %d (root + %d revolute joints)\n", model.nbodies, model.nbodies - 1);
+    std::printf("bodies         %d (root + %d revolute joints)\n", model.nbodies,
+                model.nbodies - 1);
     std::printf("nq / nv        %d / %d (free flyer 7 / 6, joints %d)\n", model.nq, model.nv,
                 model.nActuated());
     std::printf("frames         %zu\n", model.frames.size());

@@ -315,7 +315,8 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& opt
   d.Check(CVodeSetMaxStep(d.cvode_memory, options.max_step), "CVodeSetMaxStep");
   d.Check(CVodeSetInitStep(d.cvode_memory, options.initial_step), "CVodeSetInitStep");
   if (options.delta_gamma_max > 0.0)
-    d.Check(CVodeSetDeltaGammaMaxLSetup(d.cvode_memory, options.delta_gamma_max), "CVodeSetDeltaGammaMaxLSetup");
+    d.Check(CVodeSetDeltaGammaMaxLSetup(d.cvode_memory, options.delta_gamma_max),
+            "CVodeSetDeltaGammaMaxLSetup");
   d.Check(CVodeSetMaxOrd(d.cvode_memory, options.max_order), "CVodeSetMaxOrd");
   d.Check(CVodeSetLSetupFrequency(d.cvode_memory, options.lsetup_frequency),
           "CVodeSetLSetupFrequency");

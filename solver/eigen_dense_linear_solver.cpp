@@ -2,9 +2,9 @@
 
 #include <new>
 
-#include <Eigen/LU>
 #include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_dense.h>
+#include <Eigen/LU>
 
 namespace vh {
 namespace {
@@ -16,11 +16,19 @@ struct Content {
   int last_flag = 0;
 };
 
-Content& content(SUNLinearSolver solver) { return *static_cast<Content*>(solver->content); }
+Content& content(SUNLinearSolver solver) {
+  return *static_cast<Content*>(solver->content);
+}
 
-SUNLinearSolver_Type getType(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
-SUNLinearSolver_ID getId(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
-int initialize(SUNLinearSolver) { return SUNLS_SUCCESS; }
+SUNLinearSolver_Type getType(SUNLinearSolver) {
+  return SUNLINEARSOLVER_DIRECT;
+}
+SUNLinearSolver_ID getId(SUNLinearSolver) {
+  return SUNLINEARSOLVER_CUSTOM;
+}
+int initialize(SUNLinearSolver) {
+  return SUNLS_SUCCESS;
+}
 
 int setup(SUNLinearSolver solver, SUNMatrix A) {
   Content& c = content(solver);
@@ -28,7 +36,8 @@ int setup(SUNLinearSolver solver, SUNMatrix A) {
   c.lu.compute(matrix);
   // A zero pivot: tell CVODE the setup failed recoverably, so that it cuts the step.
   const auto pivots = c.lu.matrixLU().diagonal();
-  c.last_flag = (pivots.array() == 0.0).any() || !pivots.allFinite() ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
+  c.last_flag =
+      (pivots.array() == 0.0).any() || !pivots.allFinite() ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
   return c.last_flag;
 }
 
@@ -44,7 +53,9 @@ int solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   return c.last_flag;
 }
 
-sunindextype lastFlag(SUNLinearSolver solver) { return content(solver).last_flag; }
+sunindextype lastFlag(SUNLinearSolver solver) {
+  return content(solver).last_flag;
+}
 
 int freeSolver(SUNLinearSolver solver) {
   if (solver == nullptr) return SUNLS_SUCCESS;

@@ -67,7 +67,8 @@ ContactResponse groundContact(const ContactParameters& p, const ContactPointStat
   const double follow = smoothStep((ratio - p.breakaway_fraction) / (1.0 - p.breakaway_fraction));
   const double stretching_speed = std::max(0.0, direction.dot(tangential_velocity));
   r.anchor_rate = follow * stretching_speed * direction;
-  if (stretching_speed > 0.0) r.danchor_dvelocity.leftCols<2>() = follow * direction * direction.transpose();
+  if (stretching_speed > 0.0)
+    r.danchor_dvelocity.leftCols<2>() = follow * direction * direction.transpose();
   // Past the limit (the normal force dropped) the bristle relaxes back to it.
   const double excess = stretch_norm - limit_stretch;
   if (excess > 0.0) {
@@ -81,12 +82,14 @@ ContactResponse groundContact(const ContactParameters& p, const ContactPointStat
   const double in_contact = smoothStep(r.normal_force / p.touchdown_force);
   if (in_contact < 1.0) {
     r.anchor_rate = in_contact * r.anchor_rate + (1.0 - in_contact) * free_rate;
-    r.danchor_dvelocity.leftCols<2>() =
-        in_contact * r.danchor_dvelocity.leftCols<2>() + (1.0 - in_contact) * Eigen::Matrix2d::Identity();
-    r.danchor_danchor = in_contact * r.danchor_danchor - (1.0 - in_contact) * Eigen::Matrix2d::Identity() / p.relaxation_time;
+    r.danchor_dvelocity.leftCols<2>() = in_contact * r.danchor_dvelocity.leftCols<2>() +
+                                        (1.0 - in_contact) * Eigen::Matrix2d::Identity();
+    r.danchor_danchor = in_contact * r.danchor_danchor -
+                        (1.0 - in_contact) * Eigen::Matrix2d::Identity() / p.relaxation_time;
   }
 
-  Eigen::Vector2d ft = -p.tangential_stiffness * stretch - p.tangential_damping * tangential_velocity;
+  Eigen::Vector2d ft =
+      -p.tangential_stiffness * stretch - p.tangential_damping * tangential_velocity;
   double scale = 1.0;
   const double ft_norm = ft.norm();
   if (ft_norm > limit) {
@@ -94,8 +97,10 @@ ContactResponse groundContact(const ContactParameters& p, const ContactPointStat
     ft *= scale;
   }
   r.force.head<2>() = ft;
-  r.dforce_dposition.topLeftCorner<2, 2>() = -scale * p.tangential_stiffness * Eigen::Matrix2d::Identity();
-  r.dforce_dvelocity.topLeftCorner<2, 2>() = -scale * p.tangential_damping * Eigen::Matrix2d::Identity();
+  r.dforce_dposition.topLeftCorner<2, 2>() =
+      -scale * p.tangential_stiffness * Eigen::Matrix2d::Identity();
+  r.dforce_dvelocity.topLeftCorner<2, 2>() =
+      -scale * p.tangential_damping * Eigen::Matrix2d::Identity();
   r.dforce_danchor.topRows<2>() = scale * p.tangential_stiffness * Eigen::Matrix2d::Identity();
   r.force.z() = r.normal_force;
   return r;

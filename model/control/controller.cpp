@@ -24,7 +24,8 @@ void lap(Clock::time_point& mark, double& total) {
   mark = now;
 }
 
-Eigen::VectorXd unitQuaternionConfiguration(const Plant& plant, const Eigen::Ref<const Eigen::VectorXd>& y) {
+Eigen::VectorXd unitQuaternionConfiguration(const Plant& plant,
+                                            const Eigen::Ref<const Eigen::VectorXd>& y) {
   Eigen::VectorXd q = y.segment(plant.layout.q, plant.model.nq);
   q.segment<4>(3).normalize();
   return q;
@@ -34,18 +35,20 @@ Eigen::VectorXd unitQuaternionConfiguration(const Plant& plant, const Eigen::Ref
 // n . f >= 0 keeps f inside, with edges at +-mu around the normal (eq. 2c).
 std::array<Eigen::Vector3d, 4> frictionFaceNormals(double mu) {
   const double s = 1.0 / std::sqrt(1.0 + mu * mu);
-  return {Eigen::Vector3d(-s, 0.0, mu * s), Eigen::Vector3d(s, 0.0, mu * s), Eigen::Vector3d(0.0, -s, mu * s),
-          Eigen::Vector3d(0.0, s, mu * s)};
+  return {Eigen::Vector3d(-s, 0.0, mu * s), Eigen::Vector3d(s, 0.0, mu * s),
+          Eigen::Vector3d(0.0, -s, mu * s), Eigen::Vector3d(0.0, s, mu * s)};
 }
 
 // Targets at the current positions: the tasks hold still.
-ControllerTargets held_targets(const Eigen::Vector3d& com, const Eigen::Vector3d& lhand, const Eigen::Vector3d& rhand) {
+ControllerTargets held_targets(const Eigen::Vector3d& com, const Eigen::Vector3d& lhand,
+                               const Eigen::Vector3d& rhand) {
   return {com, lhand, rhand};
 }
 
 }  // namespace
 
-Controller::Controller(const Plant& plant_, const ControllerParameters& parameters, const Eigen::VectorXd& y0)
+Controller::Controller(const Plant& plant_, const ControllerParameters& parameters,
+                       const Eigen::VectorXd& y0)
     : plant(plant_),
       params(parameters),
       lhand_frame(plant_.model.frameId("lhand")),
@@ -89,7 +92,8 @@ ControllerData::ControllerData(const Controller& controller)
   for (int j = 0; j < kContactCount; ++j) {
     for (int i = 0; i < 4; ++i) {
       // n . f >= d_c with f = -F_c  <=>  n . F_c <= -d_c, in the scaled variable y = sqrt(w) F_c.
-      problem.A_in.block<1, 3>(4 * j + i, QpLayout::kContacts + 3 * j) = contact_scale * faces[i].transpose();
+      problem.A_in.block<1, 3>(4 * j + i, QpLayout::kContacts + 3 * j) =
+          contact_scale * faces[i].transpose();
       problem.b_in[4 * j + i] = -p.contact_margin;
     }
   }
@@ -103,12 +107,15 @@ ControllerData::ControllerData(const Controller& controller)
     bound(block + 3, 3, p.wrench_moment_bound, p.weight_hand);
   }
   bound(QpLayout::kWaist, 3, p.wrench_moment_bound, p.weight_waist);
-  problem.lower.segment(QpLayout::kContacts, QpLayout::kSize - QpLayout::kContacts).setConstant(-kInfinity);
-  problem.upper.segment(QpLayout::kContacts, QpLayout::kSize - QpLayout::kContacts).setConstant(kInfinity);
+  problem.lower.segment(QpLayout::kContacts, QpLayout::kSize - QpLayout::kContacts)
+      .setConstant(-kInfinity);
+  problem.upper.segment(QpLayout::kContacts, QpLayout::kSize - QpLayout::kContacts)
+      .setConstant(kInfinity);
 }
 
-void computeControl(const Controller& controller, ControllerData& data, const Eigen::Ref<const Eigen::VectorXd>& y,
-                    const ControllerTargets& targets, bool constraint_enabled, ControllerOutput& out) {
+void computeControl(const Controller& controller, ControllerData& data,
+                    const Eigen::Ref<const Eigen::VectorXd>& y, const ControllerTargets& targets,
+                    bool constraint_enabled, ControllerOutput& out) {
   const Plant& plant = controller.plant;
   const Model& model = plant.model;
   const ControllerParameters& p = controller.params;
@@ -130,7 +137,8 @@ void computeControl(const Controller& controller, ControllerData& data, const Ei
   frameJacobian(model, dyn, controller.lhand_frame, data.J_lhand);
   frameJacobian(model, dyn, controller.rhand_frame, data.J_rhand);
   frameJacobian(model, dyn, controller.root_frame, data.J_root);
-  for (int j = 0; j < kContactCount; ++j) frameJacobian(model, dyn, plant.contact_frames[j], data.J_contacts[j]);
+  for (int j = 0; j < kContactCount; ++j)
+    frameJacobian(model, dyn, plant.contact_frames[j], data.J_contacts[j]);
   out.com = dyn.com;
   out.com_velocity.noalias() = dyn.Jcom * data.v;
   const Vector6 lhand_velocity = data.J_lhand * data.v;
@@ -143,15 +151,19 @@ void computeControl(const Controller& controller, ControllerData& data, const Ei
 
   // A non-finite target (the FMU rejects them first) must not reach the torques: the hands
   // and the CoM then hold where they are, and the QP is not called (fallback below).
-  const bool targets_finite = targets.com.allFinite() && targets.lhand.allFinite() && targets.rhand.allFinite();
-  const ControllerTargets& goal = targets_finite ? targets : held_targets(dyn.com, lhand.p, rhand.p);
+  const bool targets_finite =
+      targets.com.allFinite() && targets.lhand.allFinite() && targets.rhand.allFinite();
+  const ControllerTargets& goal =
+      targets_finite ? targets : held_targets(dyn.com, lhand.p, rhand.p);
 
   // Motion constraint (eq. 13-17): the hands and the posture spring are the low-priority set.
-  const LowPriorityTarget low[2] = {{lhand.p, goal.lhand, p.hand_kp}, {rhand.p, goal.rhand, p.hand_kp}};
+  const LowPriorityTarget low[2] = {{lhand.p, goal.lhand, p.hand_kp},
+                                    {rhand.p, goal.rhand, p.hand_kp}};
   const auto posture_error = controller.posture - data.q.tail(n);
-  const double posture_potential = 0.5 * posture_error.dot(controller.posture_gains.stiffness.cwiseProduct(posture_error));
-  out.constraint = motionConstraint(out.kinetic_energy, dyn.com, goal.com, p.com_kp, p.domain_radius, low, 2,
-                                    posture_potential, constraint_enabled);
+  const double posture_potential =
+      0.5 * posture_error.dot(controller.posture_gains.stiffness.cwiseProduct(posture_error));
+  out.constraint = motionConstraint(out.kinetic_energy, dyn.com, goal.com, p.com_kp,
+                                    p.domain_radius, low, 2, posture_potential, constraint_enabled);
   const double alpha = out.constraint.alpha;
   out.lhand = lhand.p;
   out.rhand = rhand.p;
@@ -161,17 +173,21 @@ void computeControl(const Controller& controller, ControllerData& data, const Ei
 
   // Desired task wrenches, W^d = K delta(H^d, H) - B V with V^d = 0 (eq. 3, 7).
   const Eigen::Vector3d com_force = p.com_kp * (goal.com - dyn.com) - p.com_kd * out.com_velocity;
-  const auto handWrench = [&](const SE3& hand, const Eigen::Vector3d& target, const Matrix3& orientation,
-                              const Vector6& velocity) {
+  const auto handWrench = [&](const SE3& hand, const Eigen::Vector3d& target,
+                              const Matrix3& orientation, const Vector6& velocity) {
     Vector6 w;
     w.head<3>() = p.hand_kp * (target - hand.p) - p.hand_kd * velocity.head<3>();
-    w.tail<3>() = p.hand_kp_rot * log3(orientation * hand.R.transpose()) - p.hand_kd_rot * velocity.tail<3>();
+    w.tail<3>() =
+        p.hand_kp_rot * log3(orientation * hand.R.transpose()) - p.hand_kd_rot * velocity.tail<3>();
     return w;
   };
-  const Vector6 lhand_wrench = handWrench(lhand, out.lhand_constrained, controller.lhand_orientation, lhand_velocity);
-  const Vector6 rhand_wrench = handWrench(rhand, out.rhand_constrained, controller.rhand_orientation, rhand_velocity);
+  const Vector6 lhand_wrench =
+      handWrench(lhand, out.lhand_constrained, controller.lhand_orientation, lhand_velocity);
+  const Vector6 rhand_wrench =
+      handWrench(rhand, out.rhand_constrained, controller.rhand_orientation, rhand_velocity);
   const Eigen::Vector3d waist_moment =
-      p.waist_kp * log3(controller.pelvis_orientation * dyn.oMi[0].R.transpose()) - p.waist_kd * pelvis_rate;
+      p.waist_kp * log3(controller.pelvis_orientation * dyn.oMi[0].R.transpose()) -
+      p.waist_kd * pelvis_rate;
 
   lap(mark, timing.constraint);
 
@@ -186,14 +202,16 @@ void computeControl(const Controller& controller, ControllerData& data, const Ei
   problem.target.segment<6>(QpLayout::kRhand) = s_hand * rhand_wrench;
   problem.target.segment<3>(QpLayout::kWaist) = s_waist * waist_moment;
   problem.target.segment<6>(QpLayout::kGravity) = s_gravity * g.head<6>();
-  // Root equilibrium (eq. 2b): J_com^T F_com + sum J_t^T W_t + sum J_c^T F_c + gamma = 0, root rows.
+  // Root equilibrium (eq. 2b): J_com^T F_com + sum J_t^T W_t + sum J_c^T F_c + gamma = 0, root
+  // rows.
   auto& A = problem.A_eq;
   A.middleCols<3>(QpLayout::kCom) = dyn.Jcom.leftCols<6>().transpose() / s_com;
   A.middleCols<6>(QpLayout::kLhand) = data.J_lhand.leftCols<6>().transpose() / s_hand;
   A.middleCols<6>(QpLayout::kRhand) = data.J_rhand.leftCols<6>().transpose() / s_hand;
   A.middleCols<3>(QpLayout::kWaist) = data.J_root.bottomLeftCorner<3, 6>().transpose() / s_waist;
   for (int j = 0; j < kContactCount; ++j)
-    A.middleCols<3>(QpLayout::kContacts + 3 * j) = data.J_contacts[j].topLeftCorner<3, 6>().transpose() / s_contact;
+    A.middleCols<3>(QpLayout::kContacts + 3 * j) =
+        data.J_contacts[j].topLeftCorner<3, 6>().transpose() / s_contact;
   A.middleCols<6>(QpLayout::kGravity) = Eigen::Matrix<double, 6, 6>::Identity() / s_gravity;
 
   if (targets_finite) {
@@ -217,7 +235,8 @@ void computeControl(const Controller& controller, ControllerData& data, const Ei
   data.generalized.setZero();
   for (int j = 0; j < kContactCount; ++j) {
     out.contact_forces[j] = x.segment<3>(QpLayout::kContacts + 3 * j) / s_contact;
-    data.generalized.noalias() += data.J_contacts[j].topRows<3>().transpose() * out.contact_forces[j];
+    data.generalized.noalias() +=
+        data.J_contacts[j].topRows<3>().transpose() * out.contact_forces[j];
   }
   if (!out.fallback) {
     out.com_force = x.segment<3>(QpLayout::kCom) / s_com;

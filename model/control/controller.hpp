@@ -26,30 +26,35 @@ struct ControllerTargets {
 // Immutable: the model, the parameters and the references taken from the initial state (hand
 // and pelvis orientations, the posture).
 struct Controller {
-  Controller(const Plant& plant, const ControllerParameters& parameters, const Eigen::VectorXd& initial_state);
+  Controller(const Plant& plant, const ControllerParameters& parameters,
+             const Eigen::VectorXd& initial_state);
   const Plant& plant;
   ControllerParameters params;
   int lhand_frame, rhand_frame, root_frame;
   Matrix3 lhand_orientation, rhand_orientation, pelvis_orientation;  // world, held
-  Eigen::VectorXd posture;  // initial joint angles
+  Eigen::VectorXd posture;                                           // initial joint angles
   JointPostureGains posture_gains;
   ControllerTargets initial_targets;  // the initial CoM and hand positions: standing still
 };
 
 // QP variable blocks, in order (eq. 2), after the 39 actuated gravity entries are eliminated.
 struct QpLayout {
-  static constexpr int kCom = 0, kLhand = 3, kRhand = 9, kWaist = 15, kContacts = 18, kGravity = 42, kSize = 48;
+  static constexpr int kCom = 0, kLhand = 3, kRhand = 9, kWaist = 15, kContacts = 18, kGravity = 42,
+                       kSize = 48;
   static constexpr int kEqualities = 6, kFrictionFaces = 4 * kContactCount;
 };
 
 struct ControllerOutput {
   explicit ControllerOutput(int n_actuated)
-      : tau(Eigen::VectorXd::Zero(n_actuated)), posture_reference(Eigen::VectorXd::Zero(n_actuated)) {}
+      : tau(Eigen::VectorXd::Zero(n_actuated)),
+        posture_reference(Eigen::VectorXd::Zero(n_actuated)) {}
   Eigen::VectorXd tau;
   Eigen::VectorXd posture_reference;  // the posture spring's reference after the shrink
   MotionConstraintResult constraint;
-  Eigen::Vector3d lhand_constrained = Eigen::Vector3d::Zero(), rhand_constrained = Eigen::Vector3d::Zero();
-  Eigen::Vector3d lhand = Eigen::Vector3d::Zero(), rhand = Eigen::Vector3d::Zero();  // positions now
+  Eigen::Vector3d lhand_constrained = Eigen::Vector3d::Zero(),
+                  rhand_constrained = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lhand = Eigen::Vector3d::Zero(),
+                  rhand = Eigen::Vector3d::Zero();  // positions now
   Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero();
   double kinetic_energy = 0.0;
   // Optimal task wrenches and contact forces of the QP (contact: the VH's force ON the ground).
@@ -86,7 +91,8 @@ struct ControllerData {
 
 // One control period at plant state y (the plant's layout). Never throws for numerical
 // trouble: a failed QP is reported in out.qp and out.fallback, and the torques stay finite.
-void computeControl(const Controller& controller, ControllerData& data, const Eigen::Ref<const Eigen::VectorXd>& y,
-                    const ControllerTargets& targets, bool constraint_enabled, ControllerOutput& out);
+void computeControl(const Controller& controller, ControllerData& data,
+                    const Eigen::Ref<const Eigen::VectorXd>& y, const ControllerTargets& targets,
+                    bool constraint_enabled, ControllerOutput& out);
 
 }  // namespace vh

@@ -14,10 +14,10 @@ struct ControllerParameters {
   double com_kp = 1000.0;  // N/m
   double com_kd = 500.0;   // N s/m
   // Hand tasks (low priority), 6-D wrench: ICRA 2011.
-  double hand_kp = 400.0;     // N/m
-  double hand_kd = 40.0;      // N s/m
-  double hand_kp_rot = 2.0;   // N m/rad
-  double hand_kd_rot = 0.1;   // N m s/rad
+  double hand_kp = 400.0;    // N/m
+  double hand_kd = 40.0;     // N s/m
+  double hand_kp_rot = 2.0;  // N m/rad
+  double hand_kd_rot = 0.1;  // N m s/rad
   // Waist (pelvis orientation) task, ICRA 2011 weight 1000. Gains ours: they hold the trunk
   // upright against the hands' pull (100 N m/rad: 0.1 rad for 10 N m) and damp it about
   // critically for the trunk's ~10 kg m^2 (2 sqrt(100 x 10) = 63).

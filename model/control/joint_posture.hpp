@@ -21,8 +21,10 @@ JointPostureGains postureGainsFromInertia(const Model& model, Data& data, const 
                                           double frequency, double damping_ratio);
 
 // tau = Kp (theta_ref - theta) - Kd theta_dot for the nv - 6 joints; q, v full.
-void jointPostureTorque(const JointPostureGains& gains, const Eigen::Ref<const Eigen::VectorXd>& theta_ref,
-                        const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& v,
+void jointPostureTorque(const JointPostureGains& gains,
+                        const Eigen::Ref<const Eigen::VectorXd>& theta_ref,
+                        const Eigen::Ref<const Eigen::VectorXd>& q,
+                        const Eigen::Ref<const Eigen::VectorXd>& v,
                         Eigen::Ref<Eigen::VectorXd> tau);
 
 }  // namespace vh

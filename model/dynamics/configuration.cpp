@@ -10,7 +10,7 @@ SE3 exp6(const Vector6& twist) {
   const Vector3 v = twist.head<3>(), w = twist.tail<3>();
   const double theta = w.norm();
   const Matrix3 W = skew(w);
-  double a, b, c;  // sin t / t, (1 - cos t) / t^2, (t - sin t) / t^3
+  double a, b, c;      // sin t / t, (1 - cos t) / t^2, (t - sin t) / t^3
   if (theta < 1e-4) {  // Taylor series, exact to double precision at this size
     const double t2 = theta * theta;
     a = 1.0 - t2 / 6.0;

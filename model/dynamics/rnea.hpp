@@ -12,6 +12,7 @@ const Eigen::VectorXd& rnea(const Model& model, Data& data, const ConfigRef& q, 
 const Eigen::VectorXd& nonLinearEffects(const Model& model, Data& data, const ConfigRef& q,
                                         const ConfigRef& v);
 // data.g = g(q) = dV/dq.
-const Eigen::VectorXd& computeGeneralizedGravity(const Model& model, Data& data, const ConfigRef& q);
+const Eigen::VectorXd& computeGeneralizedGravity(const Model& model, Data& data,
+                                                 const ConfigRef& q);
 
 }  // namespace vh

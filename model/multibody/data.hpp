@@ -31,11 +31,11 @@ struct Data {
   std::vector<Vector6, Eigen::aligned_allocator<Vector6>> pa, c, U;
   std::vector<double> D, u;
 
-  Eigen::MatrixXd M;     // joint-space inertia (crba), full symmetric
-  Eigen::VectorXd tau;   // rnea output
-  Eigen::VectorXd nle;   // C(q, v) v + g(q)
-  Eigen::VectorXd g;     // generalized gravity
-  Eigen::VectorXd ddq;   // aba output
+  Eigen::MatrixXd M;    // joint-space inertia (crba), full symmetric
+  Eigen::VectorXd tau;  // rnea output
+  Eigen::VectorXd nle;  // C(q, v) v + g(q)
+  Eigen::VectorXd g;    // generalized gravity
+  Eigen::VectorXd ddq;  // aba output
   Vector3 com = Vector3::Zero();
   Vector3 vcom = Vector3::Zero();
   Matrix3x Jcom;

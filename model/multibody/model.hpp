@@ -29,11 +29,11 @@ struct Model {
   int nq = 0;
   int nv = 0;
   int nbodies = 0;
-  std::vector<int> parent;             // -1 for the root
-  std::vector<int> subtree_end;        // one past the last body of the subtree
-  std::vector<SE3> joint_placement;    // parent_M_joint at zero angle
-  std::vector<Vector3> axis;           // revolute axis (unit) in the joint frame; unused at root
-  std::vector<Inertia> inertia;        // in the body frame, fixed-joint children merged
+  std::vector<int> parent;               // -1 for the root
+  std::vector<int> subtree_end;          // one past the last body of the subtree
+  std::vector<SE3> joint_placement;      // parent_M_joint at zero angle
+  std::vector<Vector3> axis;             // revolute axis (unit) in the joint frame; unused at root
+  std::vector<Inertia> inertia;          // in the body frame, fixed-joint children merged
   std::vector<std::string> body_names;   // URDF link names
   std::vector<std::string> joint_names;  // URDF joint names; "root_joint" for the free flyer
   // Per revolute joint (size nv - 6, in q order): URDF limits.

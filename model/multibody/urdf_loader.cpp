@@ -8,9 +8,9 @@
 #include <set>
 #include <sstream>
 
-#include <Eigen/Eigenvalues>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
+#include <Eigen/Eigenvalues>
 
 #include "multibody/model_error.hpp"
 
@@ -40,20 +40,23 @@ void checkStructure(const std::string& path, const std::string& text) {
   TiXmlDocument doc;
   doc.Parse(text.c_str());
   if (doc.Error()) {
-    throw ModelError("URDF '" + path + "' is not well-formed XML: " + doc.ErrorDesc() +
-                     " (line " + std::to_string(doc.ErrorRow()) + ", column " +
-                     std::to_string(doc.ErrorCol()) + ")");
+    throw ModelError("URDF '" + path + "' is not well-formed XML: " + doc.ErrorDesc() + " (line " +
+                     std::to_string(doc.ErrorRow()) + ", column " + std::to_string(doc.ErrorCol()) +
+                     ")");
   }
   const TiXmlElement* robot = doc.RootElement();
   if (!robot || std::string(robot->Value()) != "robot")
     throw ModelError("URDF '" + path + "' has no <robot> root element");
   std::set<std::string> links;
-  for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+  for (const TiXmlElement* l = robot->FirstChildElement("link"); l;
+       l = l->NextSiblingElement("link")) {
     const std::string name = attribute(l, "name");
     if (name.empty()) throw ModelError(where(path, l) + " has no name attribute");
-    if (!links.insert(name).second) throw ModelError(where(path, l) + " name '" + name + "' is used twice");
+    if (!links.insert(name).second)
+      throw ModelError(where(path, l) + " name '" + name + "' is used twice");
   }
-  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
     const std::string name = attribute(j, "name");
     if (name.empty()) throw ModelError(where(path, j) + " has no name attribute");
     for (const char* role : {"parent", "child"}) {
@@ -164,12 +167,11 @@ struct Builder {
           throw ModelError(what + "axis (" + fmtNumber(axis.x()) + ", " + fmtNumber(axis.y()) +
                            ", " + fmtNumber(axis.z()) + ") is not a direction");
         axis.normalize();
-        if (!joint->limits)
-          throw ModelError(what + "revolute joint without <limit>");
+        if (!joint->limits) throw ModelError(what + "revolute joint without <limit>");
         const urdf::JointLimits& lim = *joint->limits;
         if (!(lim.lower < lim.upper))
-          throw ModelError(what + "limit lower=" + fmtNumber(lim.lower) + " is not below upper=" +
-                           fmtNumber(lim.upper));
+          throw ModelError(what + "limit lower=" + fmtNumber(lim.lower) +
+                           " is not below upper=" + fmtNumber(lim.upper));
         lower.push_back(lim.lower);
         upper.push_back(lim.upper);
         effort.push_back(lim.effort);
@@ -192,11 +194,16 @@ struct Builder {
 
   static std::string typeName(int type) {
     switch (type) {
-      case urdf::Joint::CONTINUOUS: return "continuous";
-      case urdf::Joint::PRISMATIC: return "prismatic";
-      case urdf::Joint::FLOATING: return "floating";
-      case urdf::Joint::PLANAR: return "planar";
-      default: return "unknown";
+      case urdf::Joint::CONTINUOUS:
+        return "continuous";
+      case urdf::Joint::PRISMATIC:
+        return "prismatic";
+      case urdf::Joint::FLOATING:
+        return "floating";
+      case urdf::Joint::PLANAR:
+        return "planar";
+      default:
+        return "unknown";
     }
   }
 };

@@ -11,15 +11,17 @@ double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
 
 }  // namespace
 
-bool insideConvexHull(const Eigen::Vector2d& p, const std::array<Eigen::Vector2d, kContactCount>& points,
-                      int count) {
+bool insideConvexHull(const Eigen::Vector2d& p,
+                      const std::array<Eigen::Vector2d, kContactCount>& points, int count) {
   if (count == 0) return false;
   // Andrew's monotone chain, on a copy sorted by x then y.
   std::array<Eigen::Vector2d, kContactCount> sorted = points;
   for (int i = 1; i < count; ++i) {  // insertion sort: at most 8 points
     const Eigen::Vector2d key = sorted[i];
     int j = i - 1;
-    for (; j >= 0 && (sorted[j].x() > key.x() || (sorted[j].x() == key.x() && sorted[j].y() > key.y())); --j)
+    for (; j >= 0 &&
+           (sorted[j].x() > key.x() || (sorted[j].x() == key.x() && sorted[j].y() > key.y()));
+         --j)
       sorted[j + 1] = sorted[j];
     sorted[j + 1] = key;
   }
@@ -34,7 +36,7 @@ bool insideConvexHull(const Eigen::Vector2d& p, const std::array<Eigen::Vector2d
     hull[k++] = sorted[i];
   }
   const int n = std::max(1, k - 1);  // the last point repeats the first
-  if (n < 3) return false;          // degenerate support (a line or a point): no margin
+  if (n < 3) return false;           // degenerate support (a line or a point): no margin
   for (int i = 0; i < n; ++i)
     if (cross(hull[i], hull[(i + 1) % n], p) < 0.0) return false;
   return true;
@@ -67,7 +69,8 @@ const BalanceStatus& BalanceMonitor::update(const Plant& plant, const PlantData&
   status_.pelvis_height = data.dyn.oMi[0].p.z();
   status_.com_over_support = insideConvexHull(data.dyn.com.head<2>(), support, in_contact);
   const bool one_foot_lost = status_.foot_in_contact[0] != status_.foot_in_contact[1];
-  if (status_.pelvis_height < plant.params.fall_pelvis_height || (one_foot_lost && !status_.com_over_support))
+  if (status_.pelvis_height < plant.params.fall_pelvis_height ||
+      (one_foot_lost && !status_.com_over_support))
     status_.fallen = true;
   return status_;
 }

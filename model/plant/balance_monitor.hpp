@@ -9,7 +9,7 @@ namespace vh {
 
 struct BalanceStatus {
   bool fallen = false;
-  bool com_over_support = true;      // CoM's ground projection inside the support polygon
+  bool com_over_support = true;  // CoM's ground projection inside the support polygon
   std::array<bool, 2> foot_in_contact{{true, true}};
   double pelvis_height = 0.0;
   // Slip: how far a corner's bristle anchor (its stick point) has moved since the corner last
@@ -28,7 +28,8 @@ class BalanceMonitor {
  public:
   void reset();
   // Needs evaluateContacts(plant, data, y) and the CoM in data.dyn.com at the same state.
-  const BalanceStatus& update(const Plant& plant, const PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y);
+  const BalanceStatus& update(const Plant& plant, const PlantData& data,
+                              const Eigen::Ref<const Eigen::VectorXd>& y);
   const BalanceStatus& status() const { return status_; }
 
  private:
@@ -38,6 +39,7 @@ class BalanceMonitor {
 };
 
 // Whether point p lies inside (or on) the convex hull of the given points (up to kContactCount).
-bool insideConvexHull(const Eigen::Vector2d& p, const std::array<Eigen::Vector2d, kContactCount>& points, int count);
+bool insideConvexHull(const Eigen::Vector2d& p,
+                      const std::array<Eigen::Vector2d, kContactCount>& points, int count);
 
 }  // namespace vh

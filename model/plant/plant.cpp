@@ -19,8 +19,8 @@ namespace {
 // integration error); 1/s.
 constexpr double kQuaternionCorrectionRate = 10.0;
 
-const char* const kContactFrameNames[kContactCount] = {"lfoot_c1", "lfoot_c2", "lfoot_c3", "lfoot_c4",
-                                                       "rfoot_c1", "rfoot_c2", "rfoot_c3", "rfoot_c4"};
+const char* const kContactFrameNames[kContactCount] = {
+    "lfoot_c1", "lfoot_c2", "lfoot_c3", "lfoot_c4", "rfoot_c1", "rfoot_c2", "rfoot_c3", "rfoot_c4"};
 
 Model withGravity(Model body, const Eigen::Vector3d& gravity) {
   body.gravity = gravity;
@@ -36,7 +36,8 @@ Eigen::Matrix<double, 4, 3> quaternionRateMatrix(const Eigen::Vector4d& c) {
 }
 
 // World spatial velocity (at the origin) of a body: the sum of its supporting joints' motions.
-Vector6 worldVelocity(const Model& model, const Data& dyn, int body, const Eigen::Ref<const Eigen::VectorXd>& v) {
+Vector6 worldVelocity(const Model& model, const Data& dyn, int body,
+                      const Eigen::Ref<const Eigen::VectorXd>& v) {
   Vector6 ov = Vector6::Zero();
   for (int i = body; i >= 0; i = model.parent[i]) {
     const int first = model.idxV(i);
@@ -57,12 +58,14 @@ void addContactForces(const Plant& plant, const PlantData& data, Eigen::Ref<Eige
     }
     for (int i = plant.foot_bodies[foot]; i >= 0; i = model.parent[i]) {
       const int first = model.idxV(i);
-      out.segment(first, model.nvOf(i)) += data.dyn.oJ.middleCols(first, model.nvOf(i)).transpose() * wrench;
+      out.segment(first, model.nvOf(i)) +=
+          data.dyn.oJ.middleCols(first, model.nvOf(i)).transpose() * wrench;
     }
   }
 }
 
-void computeStopTorques(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& v) {
+void computeStopTorques(const Plant& plant, PlantData& data,
+                        const Eigen::Ref<const Eigen::VectorXd>& v) {
   const Model& model = plant.model;
   const JointStopParameters& p = plant.params.stops;
   for (int j = 0; j < model.nActuated(); ++j) {
@@ -71,10 +74,12 @@ void computeStopTorques(const Plant& plant, PlantData& data, const Eigen::Ref<co
     double torque = 0.0;
     if (angle > model.upper_limit[j]) {
       const double depth = angle - model.upper_limit[j];
-      torque = std::min(0.0, -p.stiffness * depth - p.damping * std::min(1.0, depth / p.damping_depth) * rate);
+      torque = std::min(
+          0.0, -p.stiffness * depth - p.damping * std::min(1.0, depth / p.damping_depth) * rate);
     } else if (angle < model.lower_limit[j]) {
       const double depth = model.lower_limit[j] - angle;
-      torque = std::max(0.0, p.stiffness * depth - p.damping * std::min(1.0, depth / p.damping_depth) * rate);
+      torque = std::max(
+          0.0, p.stiffness * depth - p.damping * std::min(1.0, depth / p.damping_depth) * rate);
     }
     data.stop_torque[j] = torque;
   }
@@ -88,8 +93,9 @@ Plant::Plant(Model body, const PlantParameters& parameters)
   foot_bodies = {model.frames[contact_frames[0]].body, model.frames[contact_frames[4]].body};
   for (int j = 0; j < kContactCount; ++j) {
     if (model.frames[contact_frames[j]].body != foot_bodies[footOfContact(j)])
-      throw ModelError("model '" + model.source + "': the corners of one foot must be on one body (" +
-                       kContactFrameNames[j] + ")");
+      throw ModelError("model '" + model.source +
+                       "': the corners of one foot must be on one body (" + kContactFrameNames[j] +
+                       ")");
   }
 }
 
@@ -101,7 +107,8 @@ PlantData::PlantData(const Plant& plant)
       actuator_torque(Eigen::VectorXd::Zero(plant.model.nActuated())),
       stiffness(Eigen::MatrixXd::Zero(plant.model.nv, plant.model.nv)),
       damping(Eigen::MatrixXd::Zero(plant.model.nv, plant.model.nv)),
-      force_rhs(Eigen::MatrixXd::Zero(plant.model.nv, plant.model.nq + plant.model.nv + 2 * kContactCount)),
+      force_rhs(Eigen::MatrixXd::Zero(plant.model.nv,
+                                      plant.model.nq + plant.model.nv + 2 * kContactCount)),
       config_rate(Eigen::MatrixXd::Zero(plant.model.nq, plant.model.nv)),
       config_to_tangent(Eigen::MatrixXd::Zero(plant.model.nv, plant.model.nq)),
       contact_scratch(Eigen::MatrixXd::Zero(3, plant.model.nv)),
@@ -109,7 +116,8 @@ PlantData::PlantData(const Plant& plant)
   for (auto& J : contact_jacobians) J = Matrix6x::Zero(6, plant.model.nv);
 }
 
-void evaluateContacts(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y) {
+void evaluateContacts(const Plant& plant, PlantData& data,
+                      const Eigen::Ref<const Eigen::VectorXd>& y) {
   const Model& model = plant.model;
   const StateLayout& s = plant.layout;
   data.q_unit = y.segment(s.q, s.nq);
@@ -140,7 +148,8 @@ int plantDerivative(const Plant& plant, PlantData& data, const PlantInputs& inpu
   computeStopTorques(plant, data, v);
 
   const auto angles = data.q_unit.tail(n);
-  data.actuator_torque = inputs.tau + inputs.servo_stiffness.cwiseProduct(inputs.servo_reference - angles) -
+  data.actuator_torque = inputs.tau +
+                         inputs.servo_stiffness.cwiseProduct(inputs.servo_reference - angles) -
                          inputs.servo_damping.cwiseProduct(v.tail(n));
   Eigen::VectorXd& force = data.generalized_force;
   force.head<6>().setZero();
@@ -243,7 +252,8 @@ int plantJacobian(const Plant& plant, PlantData& data, const PlantInputs& inputs
   return J.allFinite() ? 0 : 1;
 }
 
-PlantEnergies plantEnergies(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y) {
+PlantEnergies plantEnergies(const Plant& plant, PlantData& data,
+                            const Eigen::Ref<const Eigen::VectorXd>& y) {
   const StateLayout& s = plant.layout;
   data.q_unit = y.segment(s.q, s.nq);
   data.q_unit.segment<4>(3).normalize();
@@ -281,14 +291,15 @@ Eigen::Vector3d equilibriumResidual(const Plant& plant, PlantData& data, Eigen::
 
 }  // namespace
 
-Eigen::VectorXd standingState(const Plant& plant, PlantData& data, const Eigen::VectorXd& joint_angles,
-                              double x, double y_position) {
+Eigen::VectorXd standingState(const Plant& plant, PlantData& data,
+                              const Eigen::VectorXd& joint_angles, double x, double y_position) {
   const Model& model = plant.model;
   const StateLayout& s = plant.layout;
   if (joint_angles.size() != model.nActuated())
-    throw ModelError("standingState: " + std::to_string(joint_angles.size()) + " joint angles for " +
-                     std::to_string(model.nActuated()) + " joints");
-  if (!(plant.params.gravity.norm() > 0.0)) throw ModelError("standingState: no gravity, no standing");
+    throw ModelError("standingState: " + std::to_string(joint_angles.size()) +
+                     " joint angles for " + std::to_string(model.nActuated()) + " joints");
+  if (!(plant.params.gravity.norm() > 0.0))
+    throw ModelError("standingState: no gravity, no standing");
   Eigen::VectorXd y = Eigen::VectorXd::Zero(s.size);
   y.segment(s.q, model.nq) = model.neutralConfiguration();
   y[s.q] = x;
@@ -301,7 +312,8 @@ Eigen::VectorXd standingState(const Plant& plant, PlantData& data, const Eigen::
   double lowest = data.points[0].position.z();
   for (const auto& p : data.points) lowest = std::min(lowest, p.position.z());
   const double weight = model.total_mass * plant.params.gravity.norm();
-  Eigen::Vector3d u(-lowest - staticPenetration(plant.params.contact, weight / kContactCount), 0.0, 0.0);
+  Eigen::Vector3d u(-lowest - staticPenetration(plant.params.contact, weight / kContactCount), 0.0,
+                    0.0);
 
   // Newton on (height, roll, pitch) with a difference-quotient Jacobian: three unknowns, once.
   Eigen::Vector3d r = equilibriumResidual(plant, data, y, u);
@@ -310,31 +322,37 @@ Eigen::VectorXd standingState(const Plant& plant, PlantData& data, const Eigen::
     for (int k = 0; k < 3; ++k) {
       Eigen::Vector3d du = Eigen::Vector3d::Zero();
       du[k] = 1e-7;
-      jac.col(k) = (equilibriumResidual(plant, data, y, u + du) - equilibriumResidual(plant, data, y, u - du)) / 2e-7;
+      jac.col(k) = (equilibriumResidual(plant, data, y, u + du) -
+                    equilibriumResidual(plant, data, y, u - du)) /
+                   2e-7;
     }
     u -= jac.fullPivLu().solve(r);
     r = equilibriumResidual(plant, data, y, u);
   }
   if (!(r.norm() <= 1e-10))
-    throw ModelError("standingState: no static equilibrium on flat feet for this posture (residual " +
-                     std::to_string(r.norm()) + " of the weight)");
+    throw ModelError(
+        "standingState: no static equilibrium on flat feet for this posture (residual " +
+        std::to_string(r.norm()) + " of the weight)");
   for (int foot = 0; foot < 2; ++foot) {
     double load = 0.0;
     for (int j = 4 * foot; j < 4 * foot + 4; ++j) load += data.contacts[j].normal_force;
     if (!(load > 0.0)) throw ModelError("standingState: a foot carries no load in this posture");
   }
-  for (int j = 0; j < kContactCount; ++j) y.segment<2>(s.anchors + 2 * j) = data.points[j].position.head<2>();
+  for (int j = 0; j < kContactCount; ++j)
+    y.segment<2>(s.anchors + 2 * j) = data.points[j].position.head<2>();
   return y;
 }
 
-ContactForces contactForces(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y) {
+ContactForces contactForces(const Plant& plant, PlantData& data,
+                            const Eigen::Ref<const Eigen::VectorXd>& y) {
   evaluateContacts(plant, data, y);
   ContactForces forces;
   for (int j = 0; j < kContactCount; ++j) forces[j] = data.contacts[j].force;
   return forces;
 }
 
-void gravityCompensationTorques(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y,
+void gravityCompensationTorques(const Plant& plant, PlantData& data,
+                                const Eigen::Ref<const Eigen::VectorXd>& y,
                                 const ContactForces& forces, Eigen::Ref<Eigen::VectorXd> tau) {
   const Model& model = plant.model;
   evaluateContacts(plant, data, y);
@@ -346,7 +364,8 @@ void gravityCompensationTorques(const Plant& plant, PlantData& data, const Eigen
   tau = g.tail(model.nActuated()) - force.tail(model.nActuated());
 }
 
-void staticHoldingTorques(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y,
+void staticHoldingTorques(const Plant& plant, PlantData& data,
+                          const Eigen::Ref<const Eigen::VectorXd>& y,
                           Eigen::Ref<Eigen::VectorXd> tau) {
   gravityCompensationTorques(plant, data, y, contactForces(plant, data, y), tau);
 }

@@ -75,7 +75,8 @@ int plantJacobian(const Plant& plant, PlantData& data, const PlantInputs& inputs
 
 // Contact points and forces at state y (data.points, data.contacts); also forward kinematics
 // with velocities in data.dyn.
-void evaluateContacts(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y);
+void evaluateContacts(const Plant& plant, PlantData& data,
+                      const Eigen::Ref<const Eigen::VectorXd>& y);
 
 struct PlantEnergies {
   double kinetic = 0.0;
@@ -84,26 +85,30 @@ struct PlantEnergies {
   double total() const { return kinetic + potential; }
   double externalWork() const { return work[0] + work[1] + work[2] + work[3]; }
 };
-PlantEnergies plantEnergies(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y);
+PlantEnergies plantEnergies(const Plant& plant, PlantData& data,
+                            const Eigen::Ref<const Eigen::VectorXd>& y);
 
 // The state at rest in static equilibrium for the given joint angles: the root's height, roll and
 // pitch solved so that the compliant contacts carry the weight with the centre of pressure under
 // the CoM; anchors at the corners, work zero. Root x, y and yaw as given. Throws ModelError if
 // the posture has no such equilibrium (for example, the feet are not flat).
-Eigen::VectorXd standingState(const Plant& plant, PlantData& data, const Eigen::VectorXd& joint_angles,
-                              double x = 0.0, double y = 0.0);
+Eigen::VectorXd standingState(const Plant& plant, PlantData& data,
+                              const Eigen::VectorXd& joint_angles, double x = 0.0, double y = 0.0);
 
 using ContactForces = std::array<Eigen::Vector3d, kContactCount>;  // world, ground on the body
 
 // Gravity compensation at the configuration of y with given contact forces:
 // tau = g_act(q) - (J_c(q)^T f_c)_act (DESIGN.md, "Static check").
-void gravityCompensationTorques(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y,
+void gravityCompensationTorques(const Plant& plant, PlantData& data,
+                                const Eigen::Ref<const Eigen::VectorXd>& y,
                                 const ContactForces& forces, Eigen::Ref<Eigen::VectorXd> tau);
 
 // The same with the contact forces of state y itself: the torques that hold a state at rest.
-void staticHoldingTorques(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y,
+void staticHoldingTorques(const Plant& plant, PlantData& data,
+                          const Eigen::Ref<const Eigen::VectorXd>& y,
                           Eigen::Ref<Eigen::VectorXd> tau);
 // The contact forces at state y (evaluates the contacts).
-ContactForces contactForces(const Plant& plant, PlantData& data, const Eigen::Ref<const Eigen::VectorXd>& y);
+ContactForces contactForces(const Plant& plant, PlantData& data,
+                            const Eigen::Ref<const Eigen::VectorXd>& y);
 
 }  // namespace vh

@@ -11,7 +11,12 @@ enum WorkTerm { kActuatorWork = 0, kContactWork, kJointStopWork, kExternalWork, 
 
 struct StateLayout {
   explicit StateLayout(const Model& model)
-      : nq(model.nq), nv(model.nv), q(0), v(nq), anchors(nq + nv), work(anchors + 2 * kContactCount),
+      : nq(model.nq),
+        nv(model.nv),
+        q(0),
+        v(nq),
+        anchors(nq + nv),
+        work(anchors + 2 * kContactCount),
         size(work + kWorkTermCount) {}
   int nq, nv;
   int q, v, anchors, work, size;  // offsets and total size

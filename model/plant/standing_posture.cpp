@@ -10,7 +10,8 @@ Eigen::VectorXd standingPosture(const Model& model) {
   for (int i = 1; i < model.nbodies; ++i) {
     const std::string& name = model.joint_names[i];
     const auto is = [&](const char* suffix) {
-      return name.size() == std::string(suffix).size() + 2 && name.compare(2, std::string::npos, suffix) == 0;
+      return name.size() == std::string(suffix).size() + 2 &&
+             name.compare(2, std::string::npos, suffix) == 0;
     };
     double angle = 0.0;
     // Flat soles need -hip + knee - ankle = 0. Most of the knee's bend taken at the ankle leans

@@ -14,7 +14,8 @@ Eigen::VectorXd initialStandingState(PlantSimulator& simulator) {
 
 }  // namespace
 
-ClosedLoop::ClosedLoop(const Plant& plant, const ControllerParameters& control, const PlantSimulatorOptions& integration)
+ClosedLoop::ClosedLoop(const Plant& plant, const ControllerParameters& control,
+                       const PlantSimulatorOptions& integration)
     : simulator_(plant, integration),
       initial_state_(initialStandingState(simulator_)),
       controller_(plant, control, initial_state_),
@@ -31,11 +32,14 @@ void ClosedLoop::reset() {
   // still falls back to forces that carry the weight.
   control_data_.y.setZero();
   control_data_.y_feasible.setZero();
-  computeControl(controller_, control_data_, initial_state_, controller_.initial_targets, true, output_);
+  computeControl(controller_, control_data_, initial_state_, controller_.initial_targets, true,
+                 output_);
 }
 
-const ControllerOutput& ClosedLoop::control(const ControllerTargets& targets, bool constraint_enabled) {
-  computeControl(controller_, control_data_, simulator_.state(), targets, constraint_enabled, output_);
+const ControllerOutput& ClosedLoop::control(const ControllerTargets& targets,
+                                            bool constraint_enabled) {
+  computeControl(controller_, control_data_, simulator_.state(), targets, constraint_enabled,
+                 output_);
   inputs_.tau = output_.tau;
   return output_;
 }

@@ -11,7 +11,8 @@ namespace vh {
 class ClosedLoop {
  public:
   // Starts at rest in static equilibrium in the standing posture, targets at the initial pose.
-  ClosedLoop(const Plant& plant, const ControllerParameters& control, const PlantSimulatorOptions& integration);
+  ClosedLoop(const Plant& plant, const ControllerParameters& control,
+             const PlantSimulatorOptions& integration);
 
   // Back to t = 0 in the initial state (CVODE re-initialised, warm starts cleared).
   void reset();

@@ -45,16 +45,19 @@ IntegrationStatus PlantSimulator::advance(double t_next, const PlantInputs& inpu
   const auto changed = [](const auto& a, const auto& b) {
     return (a - b).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + b.cwiseAbs().maxCoeff());
   };
-  const bool jump = changed(inputs.tau, inputs_.tau) || changed(inputs.servo_reference, inputs_.servo_reference) ||
+  const bool jump = changed(inputs.tau, inputs_.tau) ||
+                    changed(inputs.servo_reference, inputs_.servo_reference) ||
                     changed(inputs.servo_stiffness, inputs_.servo_stiffness) ||
-                    changed(inputs.servo_damping, inputs_.servo_damping) || changed(inputs.root_force, inputs_.root_force);
+                    changed(inputs.servo_damping, inputs_.servo_damping) ||
+                    changed(inputs.root_force, inputs_.root_force);
   inputs_.tau = inputs.tau;
   inputs_.servo_reference = inputs.servo_reference;
   inputs_.servo_stiffness = inputs.servo_stiffness;
   inputs_.servo_damping = inputs.servo_damping;
   inputs_.root_force = inputs.root_force;
   if (options_.reinit_each_advance || (jump && !options_.continue_through_jumps)) {
-    integrator_.setInitialStep(0.0);  // CVODE's estimate: a hint from the last step measured no faster
+    integrator_.setInitialStep(
+        0.0);  // CVODE's estimate: a hint from the last step measured no faster
     integrator_.reset(integrator_.time(), y_);
   }
   const IntegrationStatus status = integrator_.advance(t_next, y_);

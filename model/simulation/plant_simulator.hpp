@@ -22,7 +22,7 @@ struct PlantSimulatorOptions {
   // rtol, and atol for positions and angles (velocities and energies get 100 atol) unless
   // integrator.atol_vector is given.
   IntegratorOptions integrator = plantIntegratorDefaults();
-  bool analytic_jacobian = true;   // plantJacobian, else CVODE's difference quotients
+  bool analytic_jacobian = true;        // plantJacobian, else CVODE's difference quotients
   bool reinit_each_advance = false;     // restart CVODE at every control instant
   bool continue_through_jumps = false;  // keep CVODE's history when the inputs jump (fragile)
 };
@@ -33,12 +33,13 @@ class PlantOde : public OdeSystem {
   PlantOde(const Plant& plant, PlantData& data, const PlantInputs& inputs, bool analytic_jacobian)
       : plant_(plant), data_(data), inputs_(inputs), analytic_jacobian_(analytic_jacobian) {}
   int dimension() const override { return plant_.layout.size; }
-  int derivative(double, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> ydot) override {
+  int derivative(double, const Eigen::Ref<const Eigen::VectorXd>& y,
+                 Eigen::Ref<Eigen::VectorXd> ydot) override {
     return plantDerivative(plant_, data_, inputs_, y, ydot);
   }
   bool providesJacobian() const override { return analytic_jacobian_; }
-  int jacobian(double, const Eigen::Ref<const Eigen::VectorXd>& y, const Eigen::Ref<const Eigen::VectorXd>&,
-               Eigen::Ref<Eigen::MatrixXd> J) override {
+  int jacobian(double, const Eigen::Ref<const Eigen::VectorXd>& y,
+               const Eigen::Ref<const Eigen::VectorXd>&, Eigen::Ref<Eigen::MatrixXd> J) override {
     return plantJacobian(plant_, data_, inputs_, y, J);
   }
 

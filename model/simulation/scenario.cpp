@@ -16,9 +16,12 @@ std::optional<Scenario> scenarioFromName(const std::string& name) {
 
 const char* scenarioName(Scenario scenario) {
   switch (scenario) {
-    case Scenario::kFront: return "front";
-    case Scenario::kRight: return "right";
-    case Scenario::kGround: return "ground";
+    case Scenario::kFront:
+      return "front";
+    case Scenario::kRight:
+      return "right";
+    case Scenario::kGround:
+      return "ground";
   }
   return "unknown";
 }
@@ -63,9 +66,11 @@ void writeRowMajor(std::ostream& out, const Eigen::MatrixXd& m) {
 
 // One QP: int32 n, m_eq, m_in, status; then doubles: target (n), A_eq (m_eq x n, row-major),
 // b_eq, A_in (m_in x n), b_in, lower (n), upper (n), solution (n).
-void writeQpRecord(std::ostream& out, const QpProblem& p, const Eigen::VectorXd& solution, int status) {
-  for (std::int32_t v : {static_cast<std::int32_t>(p.target.size()), static_cast<std::int32_t>(p.b_eq.size()),
-                         static_cast<std::int32_t>(p.b_in.size()), static_cast<std::int32_t>(status)})
+void writeQpRecord(std::ostream& out, const QpProblem& p, const Eigen::VectorXd& solution,
+                   int status) {
+  for (std::int32_t v :
+       {static_cast<std::int32_t>(p.target.size()), static_cast<std::int32_t>(p.b_eq.size()),
+        static_cast<std::int32_t>(p.b_in.size()), static_cast<std::int32_t>(status)})
     writeRaw(out, v);
   writeRowMajor(out, p.target);
   writeRowMajor(out, p.A_eq);
@@ -91,7 +96,8 @@ ScenarioRow sample(ClosedLoop& loop, const ControllerTargets& targets) {
   row.constraint = c.constraint;
   row.kinetic_energy = c.kinetic_energy;
   row.balance_error = plant.energyBalanceError();
-  for (int j = 0; j < kContactCount; ++j) row.normal_force[j] = plant.data().contacts[j].normal_force;
+  for (int j = 0; j < kContactCount; ++j)
+    row.normal_force[j] = plant.data().contacts[j].normal_force;
   row.slip_max = plant.balance().slip_max;
   row.fallen = plant.balance().fallen;
   row.qp_status = static_cast<int>(c.qp.status);
@@ -115,8 +121,7 @@ ScenarioResult runScenario(ClosedLoop& loop, const ScenarioOptions& options) {
     result.rows.push_back(sample(loop, targets));
     if (options.qp_record && k % options.qp_record_every == 0) {
       const ControllerData& d = loop.controlData();
-      writeQpRecord(*options.qp_record, d.qp.problem(), d.y,
-                    result.rows.back().qp_status);
+      writeQpRecord(*options.qp_record, d.qp.problem(), d.y, result.rows.back().qp_status);
     }
     if (k == periods) break;
     if (result.rows.back().fallen) {
@@ -142,15 +147,16 @@ void writeScenarioCsv(const ScenarioResult& result, std::ostream& out) {
   out << ",contact.slip_max,status.fallen,qp.status,qp.iterations,qp.stationarity,qp.equality\n";
   out.precision(10);
   for (const ScenarioRow& r : result.rows) {
-    out << r.time << ',' << r.com.x() << ',' << r.com.y() << ',' << r.com.z() << ',' << r.com_target.x() << ','
-        << r.com_target.y() << ',' << r.com_target.z() << ',' << r.radius << ',' << (r.com - r.com_target).norm()
-        << ',' << r.lhand_force << ',' << r.rhand_force << ',' << r.com_force << ',' << r.constraint.alpha << ','
-        << r.constraint.active << ',' << r.kinetic_energy << ',' << r.constraint.U_com << ',' << r.constraint.U_low
-        << ',' << r.constraint.U_low_constrained << ',' << r.constraint.theta1 << ',' << r.constraint.bound << ','
-        << r.balance_error;
+    out << r.time << ',' << r.com.x() << ',' << r.com.y() << ',' << r.com.z() << ','
+        << r.com_target.x() << ',' << r.com_target.y() << ',' << r.com_target.z() << ',' << r.radius
+        << ',' << (r.com - r.com_target).norm() << ',' << r.lhand_force << ',' << r.rhand_force
+        << ',' << r.com_force << ',' << r.constraint.alpha << ',' << r.constraint.active << ','
+        << r.kinetic_energy << ',' << r.constraint.U_com << ',' << r.constraint.U_low << ','
+        << r.constraint.U_low_constrained << ',' << r.constraint.theta1 << ',' << r.constraint.bound
+        << ',' << r.balance_error;
     for (double f : r.normal_force) out << ',' << f;
-    out << ',' << r.slip_max << ',' << r.fallen << ',' << r.qp_status << ',' << r.qp_iterations << ','
-        << r.qp_stationarity << ',' << r.qp_equality << '\n';
+    out << ',' << r.slip_max << ',' << r.fallen << ',' << r.qp_status << ',' << r.qp_iterations
+        << ',' << r.qp_stationarity << ',' << r.qp_equality << '\n';
   }
 }
 

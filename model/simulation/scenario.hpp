@@ -38,7 +38,7 @@ struct ScenarioRow {
 };
 
 struct ScenarioResult {
-  bool ok = true;          // false if the integration failed; rows hold what was computed
+  bool ok = true;  // false if the integration failed; rows hold what was computed
   std::string message;
   std::vector<ScenarioRow> rows;
 };

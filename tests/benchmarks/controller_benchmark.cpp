@@ -1,7 +1,8 @@
 // Controller and whole-loop speed on S1 (front) with the constraint, 10 s: time per control
 // period split by part, the QP's iterations, and the real-time factor of controller + plant.
 //
-//   vh_controller_benchmark [URDF] [--seconds S] [--rtol R] [--delta-gamma-max G] [--lsetup-frequency N]
+//   vh_controller_benchmark [URDF] [--seconds S] [--rtol R] [--delta-gamma-max G]
+//   [--lsetup-frequency N]
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -55,18 +56,23 @@ int main(int argc, char** argv) {
     const vh::ControllerTimings& t = loop.controlData().timings;
     const double n = static_cast<double>(t.calls - before.calls);
     const double us = 1e6 / n;
-    std::printf("S1 front with the constraint, %.1f s simulated, %d control periods\n", seconds, periods);
-    std::printf("controller per period: %.1f us = kinematics %.1f + task wrenches & constraint %.1f + QP %.1f + "
-                "torques %.1f\n",
-                1e6 * control_wall / periods, us * (t.kinematics - before.kinematics),
-                us * (t.constraint - before.constraint), us * (t.qp - before.qp), us * (t.torques - before.torques));
-    std::printf("QP share of the controller %.0f%%; iterations (objective evaluations) mean %.1f, max %d; "
-                "not solved %d\n",
-                100.0 * (t.qp - before.qp) / control_wall, static_cast<double>(qp_iterations) / periods, qp_max,
-                qp_failed);
-    std::printf("plant per period: %.1f us (%ld CVODE steps, %ld rhs, %ld Jacobians)\n", 1e6 * plant_wall / periods,
-                loop.plant().stats().steps, loop.plant().stats().rhs_evaluations,
-                loop.plant().stats().jacobian_evaluations);
+    std::printf("S1 front with the constraint, %.1f s simulated, %d control periods\n", seconds,
+                periods);
+    std::printf(
+        "controller per period: %.1f us = kinematics %.1f + task wrenches & constraint %.1f + QP "
+        "%.1f + "
+        "torques %.1f\n",
+        1e6 * control_wall / periods, us * (t.kinematics - before.kinematics),
+        us * (t.constraint - before.constraint), us * (t.qp - before.qp),
+        us * (t.torques - before.torques));
+    std::printf(
+        "QP share of the controller %.0f%%; iterations (objective evaluations) mean %.1f, max %d; "
+        "not solved %d\n",
+        100.0 * (t.qp - before.qp) / control_wall, static_cast<double>(qp_iterations) / periods,
+        qp_max, qp_failed);
+    std::printf("plant per period: %.1f us (%ld CVODE steps, %ld rhs, %ld Jacobians)\n",
+                1e6 * plant_wall / periods, loop.plant().stats().steps,
+                loop.plant().stats().rhs_evaluations, loop.plant().stats().jacobian_evaluations);
     std::printf("whole loop: %.3f s wall, %.1f x real time\n", control_wall + plant_wall,
                 seconds / (control_wall + plant_wall));
     return 0;

@@ -33,7 +33,8 @@ struct PostureController {
   PostureController(const vh::Plant& plant, const Eigen::VectorXd& y0)
       : work(plant),
         static_forces(vh::contactForces(plant, work, y0)),
-        gains(vh::postureGainsFromInertia(plant.model, work.dyn, y0.head(plant.model.nq), 20.0, 1.0)),
+        gains(
+            vh::postureGainsFromInertia(plant.model, work.dyn, y0.head(plant.model.nq), 20.0, 1.0)),
         reference(y0.segment(vh::Model::kRootNq, plant.model.nActuated())),
         pd(plant.model.nActuated()) {}
   void operator()(const vh::Plant& plant, const Eigen::VectorXd& y, vh::PlantInputs& inputs) {
@@ -54,8 +55,8 @@ struct Result {
   std::string failure;
 };
 
-Result run(const vh::Plant& plant, const Eigen::VectorXd& y0, const vh::PlantSimulatorOptions& options,
-           double seconds) {
+Result run(const vh::Plant& plant, const Eigen::VectorXd& y0,
+           const vh::PlantSimulatorOptions& options, double seconds) {
   const double period = 0.01;
   vh::PlantSimulator sim(plant, options);
   sim.reset(0.0, y0);
@@ -109,45 +110,54 @@ int main(int argc, char** argv) {
     Eigen::VectorXd perturbed = rest;  // random joint velocities, 0.2 rad/s rms
     std::mt19937_64 rng(5);
     std::normal_distribution<double> normal;
-    for (int j = 0; j < plant.model.nActuated(); ++j) perturbed[plant.layout.v + 6 + j] = 0.2 * normal(rng);
+    for (int j = 0; j < plant.model.nActuated(); ++j)
+      perturbed[plant.layout.v + 6 + j] = 0.2 * normal(rng);
 
     vh::PlantInputs inputs(plant);
     PostureController controller(plant, perturbed);
     controller(plant, perturbed, inputs);
     Eigen::VectorXd ydot(plant.layout.size);
     Eigen::MatrixXd J(plant.layout.size, plant.layout.size);
-    const double rhs_time = timePerCall([&] { vh::plantDerivative(plant, data, inputs, perturbed, ydot); });
-    const double jac_time = timePerCall([&] { vh::plantJacobian(plant, data, inputs, perturbed, J); });
+    const double rhs_time =
+        timePerCall([&] { vh::plantDerivative(plant, data, inputs, perturbed, ydot); });
+    const double jac_time =
+        timePerCall([&] { vh::plantJacobian(plant, data, inputs, perturbed, J); });
 
     std::printf("standing body, posture PD sampled at 10 ms, rtol 1e-6 atol 1e-8, state size %d\n",
                 plant.layout.size);
-    std::printf("one right-hand side %.1f us, one analytic Jacobian %.1f us\n", 1e6 * rhs_time, 1e6 * jac_time);
-    std::printf("%-52s %8s %8s %9s %9s %8s %8s %6s %6s %6s\n", "variant", "wall(s)", "x real", "steps/s",
-                "rhs/s", "jac/s", "setup/s", "rhs%", "jac%", "ctrl%");
+    std::printf("one right-hand side %.1f us, one analytic Jacobian %.1f us\n", 1e6 * rhs_time,
+                1e6 * jac_time);
+    std::printf("%-52s %8s %8s %9s %9s %8s %8s %6s %6s %6s\n", "variant", "wall(s)", "x real",
+                "steps/s", "rhs/s", "jac/s", "setup/s", "rhs%", "jac%", "ctrl%");
     for (const bool at_rest : {true, false}) {
       for (const bool analytic : {true, false}) {
         for (const bool reinit : {true, false}) {
           vh::PlantSimulatorOptions options;
           options.analytic_jacobian = analytic;
           options.continue_through_jumps = !reinit;
-          const double span = analytic || at_rest ? seconds : std::min(seconds, 1.0);  // difference quotients are slow
+          const double span = analytic || at_rest
+                                  ? seconds
+                                  : std::min(seconds, 1.0);  // difference quotients are slow
           const Result r = run(plant, at_rest ? rest : perturbed, options, span);
           const std::string name = std::string(at_rest ? "at rest" : "perturbed") +
                                    (analytic ? ", analytic Jacobian" : ", difference quotients") +
                                    (reinit ? ", reinit at jumps" : ", continue");
           const double rhs_share = r.stats.rhs_evaluations * rhs_time / r.wall;
-          const double jac_share = analytic ? r.stats.jacobian_evaluations * jac_time / r.wall : 0.0;
-          std::printf("%-52s %8.3f %8.1f %9.0f %9.0f %8.1f %8.1f %5.0f%% %5.0f%% %5.0f%%%s%s\n", name.c_str(),
-                      r.wall, span / r.wall, r.stats.steps / span, r.stats.rhs_evaluations / span,
-                      r.stats.jacobian_evaluations / span, r.stats.linear_setups / span, 100 * rhs_share,
-                      100 * jac_share, 100 * r.controller / r.wall, r.failure.empty() ? "" : "  FAILED: ",
-                      r.failure.c_str());
+          const double jac_share =
+              analytic ? r.stats.jacobian_evaluations * jac_time / r.wall : 0.0;
+          std::printf("%-52s %8.3f %8.1f %9.0f %9.0f %8.1f %8.1f %5.0f%% %5.0f%% %5.0f%%%s%s\n",
+                      name.c_str(), r.wall, span / r.wall, r.stats.steps / span,
+                      r.stats.rhs_evaluations / span, r.stats.jacobian_evaluations / span,
+                      r.stats.linear_setups / span, 100 * rhs_share, 100 * jac_share,
+                      100 * r.controller / r.wall,
+                      r.failure.empty() ? "" : "  FAILED: ", r.failure.c_str());
         }
       }
     }
-    std::printf("(rhs%% and jac%%: evaluations x the time of one; the rest is CVODE: LU of the %d x %d\n"
-                " iteration matrix at each setup, triangular solves, step logic)\n",
-                plant.layout.size, plant.layout.size);
+    std::printf(
+        "(rhs%% and jac%%: evaluations x the time of one; the rest is CVODE: LU of the %d x %d\n"
+        " iteration matrix at each setup, triangular solves, step logic)\n",
+        plant.layout.size, plant.layout.size);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vh_plant_benchmark: %s\n", e.what());

@@ -15,9 +15,11 @@ namespace {
 
 TEST(MotionConstraint, ShrinksAllLowTargetsByOneAlphaToTheBound) {
   const Eigen::Vector3d com(0, 0, 1), com_target(0.01, 0, 1);
-  const LowPriorityTarget low[2] = {{{0, 0.2, 1}, {2, 0.2, 1.4}, 400.0}, {{0, -0.2, 1}, {2, -0.2, 1.4}, 400.0}};
+  const LowPriorityTarget low[2] = {{{0, 0.2, 1}, {2, 0.2, 1.4}, 400.0},
+                                    {{0, -0.2, 1}, {2, -0.2, 1.4}, 400.0}};
   const double E = 0.1;
-  const MotionConstraintResult r = motionConstraint(E, com, com_target, 1000.0, 0.05, low, 2, 0.0, true);
+  const MotionConstraintResult r =
+      motionConstraint(E, com, com_target, 1000.0, 0.05, low, 2, 0.0, true);
   EXPECT_NEAR(r.U_com, 0.5 * 1000.0 * 1e-4, 1e-12);
   EXPECT_NEAR(r.U_com_max, 0.5 * 1000.0 * 0.0025, 1e-12);
   EXPECT_NEAR(r.bound, r.U_com_max - E - r.U_com, 1e-12);
@@ -31,12 +33,15 @@ TEST(MotionConstraint, ShrinksAllLowTargetsByOneAlphaToTheBound) {
 TEST(MotionConstraint, InactiveDoneDisabledAndExhausted) {
   const Eigen::Vector3d c(0, 0, 1);
   const LowPriorityTarget near[1] = {{{0, 0, 1}, {0.001, 0, 1}, 400.0}};
-  EXPECT_EQ(motionConstraint(0.0, c, c, 1000.0, 0.05, near, 1, 0.0, true).alpha, 1.0) << "within the bound";
+  EXPECT_EQ(motionConstraint(0.0, c, c, 1000.0, 0.05, near, 1, 0.0, true).alpha, 1.0)
+      << "within the bound";
   const LowPriorityTarget done[1] = {{{0, 0, 1}, {0, 0, 1}, 400.0}};
-  EXPECT_EQ(motionConstraint(5.0, c, c, 1000.0, 0.05, done, 1, 0.0, true).alpha, 1.0) << "low tasks done";
+  EXPECT_EQ(motionConstraint(5.0, c, c, 1000.0, 0.05, done, 1, 0.0, true).alpha, 1.0)
+      << "low tasks done";
   const LowPriorityTarget far[1] = {{{0, 0, 1}, {2, 0, 1}, 400.0}};
   EXPECT_EQ(motionConstraint(0.0, c, c, 1000.0, 0.05, far, 1, 0.0, false).alpha, 1.0) << "disabled";
-  const MotionConstraintResult exhausted = motionConstraint(10.0, c, c, 1000.0, 0.05, far, 1, 0.0, true);
+  const MotionConstraintResult exhausted =
+      motionConstraint(10.0, c, c, 1000.0, 0.05, far, 1, 0.0, true);
   EXPECT_LT(exhausted.bound, 0.0);
   EXPECT_EQ(exhausted.alpha, 0.0) << "no energy left: the hands hold still";
 }
@@ -60,7 +65,8 @@ const Run& scenarioRun(Scenario scenario, bool constraint) {
     options.stop_after_fall = 1.0;  // the unconstrained VH falls; 1 s of its fall is enough
     const auto start = std::chrono::steady_clock::now();
     slot->result = runScenario(loop, options);
-    slot->wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    slot->wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("[scenario %s %s: %.2f s wall for %.1f s, %s]\n", scenarioName(scenario),
                 constraint ? "constrained" : "unconstrained", slot->wall_seconds, options.duration,
                 slot->result.ok ? "ok" : slot->result.message.c_str());
@@ -97,8 +103,8 @@ TEST_P(ConstrainedScenario, AcceptanceOfThePaper) {
   }
   EXPECT_GT(min_normal, 0.0);
   EXPECT_LT(r.rows.back().slip_max, 5e-3);
-  std::printf("max CoM excursion %.4f m (radius %.3f), min normal force %.1f N, slip %.2e m\n", maxCoMExcursion(r),
-              r.rows.back().radius, min_normal, r.rows.back().slip_max);
+  std::printf("max CoM excursion %.4f m (radius %.3f), min normal force %.1f N, slip %.2e m\n",
+              maxCoMExcursion(r), r.rows.back().radius, min_normal, r.rows.back().slip_max);
   // eq. 16: U_com + sum U_low(shrunk) <= U_com_max - E whenever there is energy left.
   for (const ScenarioRow& row : r.rows) {
     const MotionConstraintResult& c = row.constraint;
@@ -133,19 +139,20 @@ TEST_P(UnconstrainedScenario, CoMLeavesTheSphereAndTheHandsPullThreeTimesHarder)
   const ScenarioResult& r = scenarioRun(GetParam(), false).result;
   bool fell = false;
   for (const ScenarioRow& row : r.rows) fell = fell || row.fallen;
-  std::printf("unconstrained: max CoM excursion %.3f m, fell: %s, integration %s\n", maxCoMExcursion(r),
-              fell ? "yes" : "no", r.ok ? "ok" : r.message.c_str());
+  std::printf("unconstrained: max CoM excursion %.3f m, fell: %s, integration %s\n",
+              maxCoMExcursion(r), fell ? "yes" : "no", r.ok ? "ok" : r.message.c_str());
   EXPECT_GT(maxCoMExcursion(r), r.rows.front().radius);
   // The hand task force with the constraint, averaged over the run, is at most a third of it
   // without (the unconstrained run averaged until 1 s after its fall, or until CVODE gave up).
   const double constrained = meanHandForce(scenarioRun(GetParam(), true).result);
   const double unconstrained = meanHandForce(r);
-  std::printf("mean hand force: constrained %.2f N, unconstrained %.2f N (ratio %.3f)\n", constrained,
-              unconstrained, constrained / unconstrained);
+  std::printf("mean hand force: constrained %.2f N, unconstrained %.2f N (ratio %.3f)\n",
+              constrained, unconstrained, constrained / unconstrained);
   EXPECT_LE(constrained, unconstrained / 3.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Paper, UnconstrainedScenario, ::testing::Values(Scenario::kFront, Scenario::kRight),
+INSTANTIATE_TEST_SUITE_P(Paper, UnconstrainedScenario,
+                         ::testing::Values(Scenario::kFront, Scenario::kRight),
                          [](const auto& info) { return std::string(scenarioName(info.param)); });
 
 TEST(StandingStill, TenSecondsWithTargetsAtTheInitialPose) {
@@ -168,7 +175,8 @@ TEST(StandingStill, TenSecondsWithTargetsAtTheInitialPose) {
   EXPECT_LT(worst_com, 1e-3);
   EXPECT_LT(worst_weight_error, 1e-3);
   EXPECT_FALSE(loop.plant().balance().fallen);
-  std::printf("standing 10 s: CoM moved %.2e m, QP support vs weight %.2e relative\n", worst_com, worst_weight_error);
+  std::printf("standing 10 s: CoM moved %.2e m, QP support vs weight %.2e relative\n", worst_com,
+              worst_weight_error);
 }
 
 }  // namespace
@@ -195,12 +203,16 @@ TEST(EnergyStorage, DoesNotRiseBetweenInstantsWithHeldTargets) {
     if (k > 0) {
       // storage now, with the targets held since the last instant
       const auto theta = loop.state().segment(Model::kRootNq, n);
-      const double posture = 0.5 * (held.posture_reference - theta).dot(kp_posture.cwiseProduct(held.posture_reference - theta));
+      const double posture =
+          0.5 * (held.posture_reference - theta)
+                    .dot(kp_posture.cwiseProduct(held.posture_reference - theta));
       const double now = c.kinetic_energy + c.constraint.U_com +
-                         0.5 * params.hand_kp * ((held.lhand_constrained - c.lhand).squaredNorm() +
-                                                 (held.rhand_constrained - c.rhand).squaredNorm()) +
+                         0.5 * params.hand_kp *
+                             ((held.lhand_constrained - c.lhand).squaredNorm() +
+                              (held.rhand_constrained - c.rhand).squaredNorm()) +
                          posture;
-      const double before = held.kinetic_energy + held.constraint.U_com + held.constraint.U_low_constrained;
+      const double before =
+          held.kinetic_energy + held.constraint.U_com + held.constraint.U_low_constrained;
       if (now - before > worst_rise) worst_time = loop.time();
       worst_rise = std::max(worst_rise, now - before);
       if (k > 1) worst_later = std::max(worst_later, now - before);
@@ -209,9 +221,11 @@ TEST(EnergyStorage, DoesNotRiseBetweenInstantsWithHeldTargets) {
     held = c;
     ASSERT_TRUE(loop.advance().ok);
   }
-  std::printf("storage: largest rise between instants %.3e J at t = %.2f s, after the first period %.3e J "
-              "(largest storage %.3f J, U_com_max %.3f J)\n",
-              worst_rise, worst_time, worst_later, scale, 0.5 * params.com_kp * params.domain_radius * params.domain_radius);
+  std::printf(
+      "storage: largest rise between instants %.3e J at t = %.2f s, after the first period %.3e J "
+      "(largest storage %.3f J, U_com_max %.3f J)\n",
+      worst_rise, worst_time, worst_later, scale,
+      0.5 * params.com_kp * params.domain_radius * params.domain_radius);
   // Tolerance: 1 % of the admissible energy U_com_max (0.0125 J): what the sampled (zero-order
   // hold) torques and the compliant contacts may add against the continuous-time argument.
   // The first period, where the hand tasks switch on as a step, is the only one that rises
@@ -238,7 +252,8 @@ TEST(ControllerFailures, NonFiniteTargetFallsBackToFiniteGravityCompensation) {
   EXPECT_EQ(c.qp.status, QpStatus::kFailed);
   EXPECT_FALSE(c.qp.message.empty());
   EXPECT_TRUE(c.tau.allFinite());
-  for (int j = 0; j < kContactCount; ++j) EXPECT_EQ(c.contact_forces[j], feasible[j]) << "last feasible forces";
+  for (int j = 0; j < kContactCount; ++j)
+    EXPECT_EQ(c.contact_forces[j], feasible[j]) << "last feasible forces";
   ASSERT_TRUE(loop.advance().ok);
   EXPECT_FALSE(loop.plant().balance().fallen);
 }

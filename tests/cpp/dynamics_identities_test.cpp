@@ -80,9 +80,9 @@ TEST(DynamicsIdentities, KineticEnergyRateIsPowerOfTorqueMinusGravity) {
     const double h = 1e-6 / (1.0 + a.lpNorm<Eigen::Infinity>() / 100.0);
     const Eigen::VectorXd q_plus = along(model, s, a, h), q_minus = along(model, s, a, -h);
     const Eigen::VectorXd v_plus = s.v + h * a, v_minus = s.v - h * a;
-    const double rate =
-        (kineticEnergy(model, data, q_plus, v_plus) - kineticEnergy(model, data, q_minus, v_minus)) /
-        (2.0 * h);
+    const double rate = (kineticEnergy(model, data, q_plus, v_plus) -
+                         kineticEnergy(model, data, q_minus, v_minus)) /
+                        (2.0 * h);
     const Eigen::VectorXd g = computeGeneralizedGravity(model, data, s.q);
     const double power = s.v.dot(s.tau - g);
     EXPECT_NEAR(rate, power, 1e-6 * (std::abs(power) + s.v.norm() * s.tau.norm()));

@@ -33,8 +33,8 @@ void runFor(PlantSimulator& sim, double seconds, Control control) {
 // A stiff joint servo (inside the plant) about the initial angles, plus the static holding
 // torques of the initial state as feedforward: the body is held like a rigid statue.
 struct PostureHold {
-  PostureHold(const Plant& plant, PlantData& data, const Eigen::VectorXd& standing, double stiffness = 2000.0,
-              double damping = 150.0)
+  PostureHold(const Plant& plant, PlantData& data, const Eigen::VectorXd& standing,
+              double stiffness = 2000.0, double damping = 150.0)
       : feedforward(plant.model.nActuated()) {
     staticHoldingTorques(plant, data, standing, feedforward);
     reference = standing.segment(Model::kRootNq, plant.model.nActuated());

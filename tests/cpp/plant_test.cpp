@@ -30,9 +30,11 @@ TEST(GroundContact, NormalForceNeverPullsAndFrictionIsBounded) {
   EXPECT_NEAR(slide.force.head<2>().norm(), p.friction * slide.normal_force, 1e-9);
   EXPECT_LT(slide.force.x(), 0.0);
   EXPECT_GT(slide.anchor_rate.x(), 0.0);
-  s.position.x() = 0.5 * 0.7 * p.friction * r.normal_force / p.tangential_stiffness;  // below breakaway
+  s.position.x() =
+      0.5 * 0.7 * p.friction * r.normal_force / p.tangential_stiffness;  // below breakaway
   s.velocity.x() = 0.01;
-  EXPECT_EQ(groundContact(p, s).anchor_rate.norm(), 0.0) << "true stiction: the anchor does not creep";
+  EXPECT_EQ(groundContact(p, s).anchor_rate.norm(), 0.0)
+      << "true stiction: the anchor does not creep";
 }
 
 TEST(Plant, ZeroGravityFreeFlightConservesEnergyAndMomentum) {
@@ -54,8 +56,10 @@ TEST(Plant, ZeroGravityFreeFlightConservesEnergyAndMomentum) {
   PlantSimulator sim(plant, options);
   sim.reset(0.0, y0);
   const StateLayout& s = plant.layout;
-  const double e0 = kineticEnergy(plant.model, data.dyn, y0.segment(s.q, s.nq), y0.segment(s.v, s.nv));
-  const Vector6 h0 = spatialMomentum(plant.model, data.dyn, y0.segment(s.q, s.nq), y0.segment(s.v, s.nv));
+  const double e0 =
+      kineticEnergy(plant.model, data.dyn, y0.segment(s.q, s.nq), y0.segment(s.v, s.nv));
+  const Vector6 h0 =
+      spatialMomentum(plant.model, data.dyn, y0.segment(s.q, s.nq), y0.segment(s.v, s.nv));
   runFor(sim, 2.0, [](PlantSimulator&, PlantInputs&) {});
   Eigen::VectorXd q = sim.state().segment(s.q, s.nq);
   q.segment<4>(3).normalize();
@@ -104,14 +108,16 @@ TEST(Plant, DropFromFiveCentimetresLandsAndSettles) {
   EXPECT_NEAR(total, weight, 0.01 * weight);
   const double law_depth = staticPenetration(plant.params.contact, weight / kContactCount);
   EXPECT_NEAR(mean_depth, law_depth, 0.10 * law_depth) << "static penetration vs the contact law";
-  std::printf("settled: mean penetration %.4f mm, contact law %.4f mm, energy balance error %.2e J\n",
-              1e3 * mean_depth, 1e3 * law_depth, sim.energyBalanceError());
+  std::printf(
+      "settled: mean penetration %.4f mm, contact law %.4f mm, energy balance error %.2e J\n",
+      1e3 * mean_depth, 1e3 * law_depth, sim.energyBalanceError());
   // Then stands: the corners drift less than 1 mm over 5 s.
   std::array<Eigen::Vector3d, kContactCount> before;
   for (int j = 0; j < kContactCount; ++j) before[j] = d.points[j].position;
   runFor(sim, 5.0, hold);
   double drift = 0.0;
-  for (int j = 0; j < kContactCount; ++j) drift = std::max(drift, (sim.data().points[j].position - before[j]).norm());
+  for (int j = 0; j < kContactCount; ++j)
+    drift = std::max(drift, (sim.data().points[j].position - before[j]).norm());
   EXPECT_LT(drift, 1e-3);
   EXPECT_FALSE(sim.balance().fallen);
   EXPECT_LT(std::abs(sim.energyBalanceError()), 1e-4 * energyScale(plant));
@@ -127,11 +133,14 @@ TEST(Plant, EnergyBalanceWithRandomJointTorques) {
   std::normal_distribution<double> normal;
   runFor(sim, 3.0, [&](PlantSimulator& s, PlantInputs& inputs) {
     hold(s, inputs);
-    for (int j = 0; j < plant.model.nActuated(); ++j) inputs.tau[j] += 5.0 * normal(rng);  // jumps every period
+    for (int j = 0; j < plant.model.nActuated(); ++j)
+      inputs.tau[j] += 5.0 * normal(rng);  // jumps every period
   });
   const PlantEnergies e = sim.energies();
-  std::printf("random torques: actuator work %.3f J, contact %.3f J, stops %.3f J, balance error %.2e J\n",
-              e.work[kActuatorWork], e.work[kContactWork], e.work[kJointStopWork], sim.energyBalanceError());
+  std::printf(
+      "random torques: actuator work %.3f J, contact %.3f J, stops %.3f J, balance error %.2e J\n",
+      e.work[kActuatorWork], e.work[kContactWork], e.work[kJointStopWork],
+      sim.energyBalanceError());
   EXPECT_GT(std::abs(e.work[kActuatorWork]), 1e-3) << "the torques did work";
   EXPECT_LT(std::abs(sim.energyBalanceError()), 1e-4 * energyScale(plant));
 }
@@ -159,7 +168,8 @@ double pushedTravel(double fraction, double* slip) {
   PlantData start(plant);
   evaluateContacts(plant, start, y0);
   double travel = 0.0;
-  for (int j = 0; j < kContactCount; ++j) travel = std::max(travel, end.points[j].position.x() - start.points[j].position.x());
+  for (int j = 0; j < kContactCount; ++j)
+    travel = std::max(travel, end.points[j].position.x() - start.points[j].position.x());
   return travel;
 }
 
@@ -183,7 +193,8 @@ TEST(Plant, StandsFiveSecondsOnGravityCompensationAlone) {
   // this stands for 5 s only if the initial equilibrium and the torques are exact.
   const Plant plant(virtualHuman(), PlantParameters());
   PlantSimulator sim(plant, accurateOptions());
-  const Eigen::VectorXd y0 = standingState(plant, sim.data(), Eigen::VectorXd::Zero(plant.model.nActuated()));
+  const Eigen::VectorXd y0 =
+      standingState(plant, sim.data(), Eigen::VectorXd::Zero(plant.model.nActuated()));
   sim.reset(0.0, y0);
   PlantData work(plant);
   const ContactForces static_forces = contactForces(plant, work, y0);

@@ -55,7 +55,8 @@ TEST(Spatial, InertiaTransformsAndArticulatedTransform) {
   Random r;
   for (int k = 0; k < 20; ++k) {
     const Vector3 d = r.vec3().cwiseAbs() + Vector3::Constant(0.1);
-    const Inertia y{2.5, r.vec3(), Vector3(d.y() + d.z(), d.x() + d.z(), d.x() + d.y()).asDiagonal()};
+    const Inertia y{2.5, r.vec3(),
+                    Vector3(d.y() + d.z(), d.x() + d.z(), d.x() + d.y()).asDiagonal()};
     const SE3 aMb = r.se3();
     const Matrix6 X = motionActionMatrix(aMb);
     const Matrix6 expected = X.inverse().transpose() * y.matrix() * X.inverse();
@@ -78,7 +79,9 @@ TEST(Spatial, ExpAndLog) {
     // small-angle branch agrees with the closed form
     Vector6 small = xi * 1e-5;
     const SE3 s = exp6(small);
-    EXPECT_LT((s.R - axisAngleRotation(small.tail<3>().normalized(), small.tail<3>().norm())).norm(), 1e-15);
+    EXPECT_LT(
+        (s.R - axisAngleRotation(small.tail<3>().normalized(), small.tail<3>().norm())).norm(),
+        1e-15);
   }
 }
 

@@ -50,7 +50,8 @@ TEST(UrdfErrors, MissingFile) {
 }
 
 TEST(UrdfErrors, MalformedXmlNamesLine) {
-  const std::string path = writeUrdf("malformed", "<robot name=\"r\">\n<link name=\"a\">\n</robot>");
+  const std::string path =
+      writeUrdf("malformed", "<robot name=\"r\">\n<link name=\"a\">\n</robot>");
   const std::string msg = loadError(path);
   EXPECT_NE(msg.find(path), std::string::npos) << msg;
   EXPECT_NE(msg.find("not well-formed"), std::string::npos) << msg;
@@ -59,8 +60,8 @@ TEST(UrdfErrors, MalformedXmlNamesLine) {
 
 TEST(UrdfErrors, UnsupportedJointType) {
   for (const char* type : {"continuous", "prismatic", "floating"}) {
-    const std::string path =
-        writeUrdf(std::string("type_") + type, robot(link("a") + link("b") + joint("j1", type, "a", "b")));
+    const std::string path = writeUrdf(std::string("type_") + type,
+                                       robot(link("a") + link("b") + joint("j1", type, "a", "b")));
     const std::string msg = loadError(path);
     EXPECT_NE(msg.find("joint 'j1'"), std::string::npos) << msg;
     EXPECT_NE(msg.find(type), std::string::npos) << msg;
@@ -68,7 +69,8 @@ TEST(UrdfErrors, UnsupportedJointType) {
 }
 
 TEST(UrdfErrors, MissingLinkReference) {
-  const std::string path = writeUrdf("dangling", robot(link("a") + joint("j1", "revolute", "a", "ghost")));
+  const std::string path =
+      writeUrdf("dangling", robot(link("a") + joint("j1", "revolute", "a", "ghost")));
   const std::string msg = loadError(path);
   EXPECT_NE(msg.find("'j1'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("'ghost'"), std::string::npos) << msg;
@@ -77,7 +79,8 @@ TEST(UrdfErrors, MissingLinkReference) {
 TEST(UrdfErrors, NonPositiveDefiniteInertia) {
   std::string bad = link("b");
   bad.replace(bad.find("izz=\"0.1\""), 9, "izz=\"-0.1\"");
-  const std::string path = writeUrdf("nonpd", robot(link("a") + bad + joint("j1", "revolute", "a", "b")));
+  const std::string path =
+      writeUrdf("nonpd", robot(link("a") + bad + joint("j1", "revolute", "a", "b")));
   const std::string msg = loadError(path);
   EXPECT_NE(msg.find("link 'b'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("not positive definite"), std::string::npos) << msg;
@@ -87,7 +90,8 @@ TEST(UrdfErrors, NonPositiveDefiniteInertia) {
 TEST(UrdfErrors, InertiaViolatingTriangleInequality) {
   std::string bad = link("b");
   bad.replace(bad.find("izz=\"0.1\""), 9, "izz=\"0.5\"");
-  const std::string path = writeUrdf("triangle", robot(link("a") + bad + joint("j1", "revolute", "a", "b")));
+  const std::string path =
+      writeUrdf("triangle", robot(link("a") + bad + joint("j1", "revolute", "a", "b")));
   const std::string msg = loadError(path);
   EXPECT_NE(msg.find("link 'b'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("triangle"), std::string::npos) << msg;
@@ -96,15 +100,16 @@ TEST(UrdfErrors, InertiaViolatingTriangleInequality) {
 TEST(UrdfErrors, NegativeMass) {
   std::string bad = link("b");
   bad.replace(bad.find("value=\"1\""), 9, "value=\"-2\"");
-  const std::string path = writeUrdf("negmass", robot(link("a") + bad + joint("j1", "revolute", "a", "b")));
+  const std::string path =
+      writeUrdf("negmass", robot(link("a") + bad + joint("j1", "revolute", "a", "b")));
   const std::string msg = loadError(path);
   EXPECT_NE(msg.find("link 'b'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("-2"), std::string::npos) << msg;
 }
 
 TEST(UrdfErrors, ZeroAxis) {
-  const std::string path =
-      writeUrdf("zeroaxis", robot(link("a") + link("b") + joint("j1", "revolute", "a", "b", "0 0 0")));
+  const std::string path = writeUrdf(
+      "zeroaxis", robot(link("a") + link("b") + joint("j1", "revolute", "a", "b", "0 0 0")));
   const std::string msg = loadError(path);
   EXPECT_NE(msg.find("'j1'"), std::string::npos) << msg;
 }

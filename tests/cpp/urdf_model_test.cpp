@@ -23,20 +23,19 @@ TEST(VirtualHumanUrdf, JointSplitAsThePaper) {
   std::map<std::string, int> count;
   for (int i = 1; i < model.nbodies; ++i) {
     const std::string& name = model.joint_names[i];
-    const std::string group = name.rfind("l_", 0) == 0 || name.rfind("r_", 0) == 0
-                                  ? name.substr(0, 2) +
-                                        (name.find("hip") != std::string::npos ||
-                                                 name.find("knee") != std::string::npos ||
-                                                 name.find("ankle") != std::string::npos ||
-                                                 name.find("toe") != std::string::npos
-                                             ? "leg"
-                                             : "arm")
-                                  : name.substr(0, name.find('_'));
+    const std::string group =
+        name.rfind("l_", 0) == 0 || name.rfind("r_", 0) == 0
+            ? name.substr(0, 2) + (name.find("hip") != std::string::npos ||
+                                           name.find("knee") != std::string::npos ||
+                                           name.find("ankle") != std::string::npos ||
+                                           name.find("toe") != std::string::npos
+                                       ? "leg"
+                                       : "arm")
+            : name.substr(0, name.find('_'));
     ++count[group];
   }
-  const std::map<std::string, int> expected{{"l_leg", 8}, {"r_leg", 8}, {"l_arm", 7},
-                                            {"r_arm", 7}, {"thorax", 3}, {"chest", 3},
-                                            {"head", 3}};
+  const std::map<std::string, int> expected{{"l_leg", 8},  {"r_leg", 8}, {"l_arm", 7}, {"r_arm", 7},
+                                            {"thorax", 3}, {"chest", 3}, {"head", 3}};
   EXPECT_EQ(count, expected);
 }
 

@@ -26,7 +26,8 @@ namespace {
 
 void writeRowMajor(std::ofstream& out, const Eigen::MatrixXd& m) {
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> r = m;
-  out.write(reinterpret_cast<const char*>(r.data()), static_cast<std::streamsize>(r.size() * sizeof(double)));
+  out.write(reinterpret_cast<const char*>(r.data()),
+            static_cast<std::streamsize>(r.size() * sizeof(double)));
 }
 
 }  // namespace
@@ -69,7 +70,8 @@ int main(int argc, char** argv) {
       writeRowMajor(out, data.vcom);
       vh::jacobianCenterOfMass(model, data, q);
       writeRowMajor(out, data.Jcom);
-      Eigen::Vector2d energies(vh::kineticEnergy(model, data, q, v), vh::potentialEnergy(model, data, q));
+      Eigen::Vector2d energies(vh::kineticEnergy(model, data, q, v),
+                               vh::potentialEnergy(model, data, q));
       writeRowMajor(out, energies);
       vh::computeJointJacobians(model, data, q);
       vh::updateFramePlacements(model, data);
