@@ -4,9 +4,11 @@
 namespace vh {
 
 struct ContactParameters {
-  // Hunt-Crossley normal force f_n = k d^1.5 (1 + 1.5 c d_dot) (OpenSim's form). Defaults:
-  // OpenSim DynamicJumperModel, E = 1e8 N/m^2 with 1 cm spheres -> k ~ 4.7e6 N/m^1.5, c = 0.5
-  // s/m: about 0.6 mm penetration at a standing load of 86 N per corner.
+  // Hunt-Crossley normal force f_n = k d^1.5 (1 + 1.5 c d_dot) (OpenSim's form). Stiffness from
+  // OpenSim's DynamicJumperModel (E = 1e8 N/m^2, 1 cm spheres: k ~ 4.7e6 N/m^1.5, about 0.6 mm
+  // at a standing corner's 86 N); damping c = 2 s/m from OpenSim's 2D gait example rather than
+  // the jumper's 0.5 s/m, which leaves the foot's roll on its corners (~120 Hz) at a damping
+  // ratio of ~0.2 instead of ~0.6 (it did not change CVODE's step count measurably).
   double stiffness = 4.7e6;  // N/m^1.5
   double damping = 2.0;      // s/m
   // Coulomb friction, mu = 1.0 as in the ICRA 2011 companion paper.
