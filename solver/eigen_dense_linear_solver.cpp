@@ -10,9 +10,10 @@ namespace vh {
 namespace {
 
 struct Content {
-  explicit Content(int n) : n(n), lu(n) {}
+  explicit Content(int n) : n(n), lu(n), permuted(n) {}
   int n;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  Eigen::VectorXd permuted;  // P b; an in-place permutation would allocate its mask
   int last_flag = 0;
 };
 
@@ -45,10 +46,10 @@ int solve(SUNLinearSolver solver, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   Content& c = content(solver);
   Eigen::Map<Eigen::VectorXd> xv(N_VGetArrayPointer(x), c.n);
   const Eigen::Map<const Eigen::VectorXd> bv(N_VGetArrayPointer(b), c.n);
-  xv = bv;
-  c.lu.permutationP().applyThisOnTheLeft(xv);
-  c.lu.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(xv);
-  c.lu.matrixLU().triangularView<Eigen::Upper>().solveInPlace(xv);
+  c.permuted.noalias() = c.lu.permutationP() * bv;  // x and b may be the same vector
+  c.lu.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(c.permuted);
+  c.lu.matrixLU().triangularView<Eigen::Upper>().solveInPlace(c.permuted);
+  xv = c.permuted;
   c.last_flag = SUNLS_SUCCESS;
   return c.last_flag;
 }

@@ -41,7 +41,7 @@ Vector6 worldVelocity(const Model& model, const Data& dyn, int body,
   Vector6 ov = Vector6::Zero();
   for (int i = body; i >= 0; i = model.parent[i]) {
     const int first = model.idxV(i);
-    ov += dyn.oJ.middleCols(first, model.nvOf(i)) * v.segment(first, model.nvOf(i));
+    ov.noalias() += dyn.oJ.middleCols(first, model.nvOf(i)) * v.segment(first, model.nvOf(i));
   }
   return ov;
 }
@@ -58,7 +58,7 @@ void addContactForces(const Plant& plant, const PlantData& data, Eigen::Ref<Eige
     }
     for (int i = plant.foot_bodies[foot]; i >= 0; i = model.parent[i]) {
       const int first = model.idxV(i);
-      out.segment(first, model.nvOf(i)) +=
+      out.segment(first, model.nvOf(i)).noalias() +=
           data.dyn.oJ.middleCols(first, model.nvOf(i)).transpose() * wrench;
     }
   }
@@ -158,7 +158,7 @@ int plantDerivative(const Plant& plant, PlantData& data, const PlantInputs& inpu
   const SE3& root = data.dyn.oMi[0];
   Vector6 push;
   push << inputs.root_force, root.p.cross(inputs.root_force);
-  force.head<6>() += data.dyn.oJ.leftCols<6>().transpose() * push;
+  force.head<6>().noalias() += data.dyn.oJ.leftCols<6>().transpose() * push;
 
   const Eigen::VectorXd& ddq = aba(model, data.dyn, data.q_unit, v, force);
 

@@ -1,0 +1,81 @@
+// The loops allocate nothing: malloc is interposed in this test binary (glibc) and counted
+// while a test's loop runs. Built only without the sanitizers, which interpose malloc themselves.
+#include <cstddef>
+#include <cstdlib>
+
+#include "model_fixture.hpp"
+#include "plant/standing_posture.hpp"
+#include "simulation/closed_loop.hpp"
+#include "simulation/scenario.hpp"
+
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void* __libc_calloc(std::size_t count, std::size_t size);
+extern "C" void* __libc_realloc(void* pointer, std::size_t size);
+
+namespace {
+thread_local bool counting = false;  // test-only state: which thread's allocations to count
+thread_local long allocations = 0;
+}  // namespace
+
+extern "C" void* malloc(std::size_t size) {
+  if (counting) ++allocations;
+  return __libc_malloc(size);
+}
+extern "C" void* calloc(std::size_t count, std::size_t size) {
+  if (counting) ++allocations;
+  return __libc_calloc(count, size);
+}
+extern "C" void* realloc(void* pointer, std::size_t size) {
+  if (counting) ++allocations;
+  return __libc_realloc(pointer, size);
+}
+
+namespace vh::test {
+namespace {
+
+// Allocations made by f().
+template <class F>
+long allocationsOf(F f) {
+  allocations = 0;
+  counting = true;
+  f();
+  counting = false;
+  return allocations;
+}
+
+TEST(NoAllocation, PlantRightHandSideAndJacobian) {
+  const Plant plant(virtualHuman(), PlantParameters());
+  PlantData data(plant);
+  const Eigen::VectorXd y = standingState(plant, data, standingPosture(plant.model));
+  PlantInputs inputs(plant);
+  staticHoldingTorques(plant, data, y, inputs.tau);
+  Eigen::VectorXd ydot(plant.layout.size);
+  Eigen::MatrixXd J(plant.layout.size, plant.layout.size);
+  EXPECT_EQ(allocationsOf([&] {
+              for (int k = 0; k < 100; ++k) plantDerivative(plant, data, inputs, y, ydot);
+            }),
+            0);
+  EXPECT_EQ(allocationsOf([&] {
+              for (int k = 0; k < 10; ++k) plantJacobian(plant, data, inputs, y, J);
+            }),
+            0);
+}
+
+TEST(NoAllocation, ClosedLoopPeriods) {
+  const Plant plant(virtualHuman(), PlantParameters());
+  ClosedLoop loop(plant, ControllerParameters(), PlantSimulatorOptions());
+  const ControllerTargets targets = scenarioTargets(Scenario::kFront, loop);
+  for (int k = 0; k < 5; ++k)
+    ASSERT_TRUE(loop.step(targets, true).ok);  // CVODE's first-use allocations
+  long control = 0, plant_steps = 0;
+  for (int k = 0; k < 50; ++k) {
+    control += allocationsOf([&] { loop.control(targets, true); });
+    plant_steps += allocationsOf([&] { ASSERT_TRUE(loop.advance().ok); });
+  }
+  EXPECT_EQ(plant_steps, 0) << "CVODE, the plant and its restarts at torque jumps";
+  // NLopt's SLSQP mallocs its work array once per nlopt_optimize: one per period, none of ours.
+  EXPECT_LE(control, 50) << control << " allocations in 50 control periods";
+}
+
+}  // namespace
+}  // namespace vh::test
