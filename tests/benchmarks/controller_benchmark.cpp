@@ -3,6 +3,7 @@
 //
 //   vh_controller_benchmark [URDF] [--seconds S] [--rtol R] [--delta-gamma-max G]
 //   [--lsetup-frequency N]
+//                           [--difference-quotients]
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -23,6 +24,8 @@ int main(int argc, char** argv) {
       integration.integrator.delta_gamma_max = std::stod(argv[++i]);
     else if (std::strcmp(argv[i], "--lsetup-frequency") == 0 && i + 1 < argc)
       integration.integrator.lsetup_frequency = std::stoi(argv[++i]);
+    else if (std::strcmp(argv[i], "--difference-quotients") == 0)
+      integration.analytic_jacobian = false;
     else if (std::strcmp(argv[i], "--rtol") == 0 && i + 1 < argc)
       integration.integrator.rtol = std::stod(argv[++i]);
     else
