@@ -217,25 +217,31 @@ double LeastDistanceQpSolver::Impl::Objective(unsigned dimension, const double* 
   return 0.5 * z.squaredNorm();
 }
 
+namespace {
+
+// c(z) = A z - b and its gradient A (row-major for NLopt), on NLopt's raw arrays.
+void linearConstraint(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, unsigned m,
+                      double* result, unsigned dimension, const double* x, double* grad) {
+  const Eigen::Map<const Eigen::VectorXd> z(x, dimension);
+  Eigen::Map<Eigen::VectorXd> values(result, m);
+  values.noalias() = A * z;
+  values -= b;
+  if (grad != nullptr) RowMajorMatrixMap(grad, m, dimension) = A;
+}
+
+}  // namespace
+
 void LeastDistanceQpSolver::Impl::Equalities(unsigned m, double* result, unsigned dimension,
                                              const double* x, double* grad, void* data) {
   const Impl& self = *static_cast<const Impl*>(data);
-  const Eigen::Map<const Eigen::VectorXd> y(x, dimension);
-  Eigen::Map<Eigen::VectorXd> values(result, m);
-  values.noalias() = self.problem.A_eq * y;
-  values -= self.shifted_b_eq;
-  if (grad != nullptr) RowMajorMatrixMap(grad, m, dimension) = self.problem.A_eq;
+  linearConstraint(self.problem.A_eq, self.shifted_b_eq, m, result, dimension, x, grad);
 }
 
-// NLopt's form is c(y) <= 0: c = A_in y - b_in.
+// NLopt's form is c(z) <= 0: c = A_in z - b_in'.
 void LeastDistanceQpSolver::Impl::Inequalities(unsigned m, double* result, unsigned dimension,
                                                const double* x, double* grad, void* data) {
   const Impl& self = *static_cast<const Impl*>(data);
-  const Eigen::Map<const Eigen::VectorXd> y(x, dimension);
-  Eigen::Map<Eigen::VectorXd> values(result, m);
-  values.noalias() = self.problem.A_in * y;
-  values -= self.shifted_b_in;
-  if (grad != nullptr) RowMajorMatrixMap(grad, m, dimension) = self.problem.A_in;
+  linearConstraint(self.problem.A_in, self.shifted_b_in, m, result, dimension, x, grad);
 }
 
 std::string LeastDistanceQpSolver::Impl::InvalidData() const {
