@@ -19,6 +19,8 @@ add_library(vh_model STATIC
   simulation/plant_simulator.cpp
   simulation/closed_loop.cpp
   simulation/scenario.cpp
+  simulation/cosimulation.cpp
+  serialization/snapshot_archive.cpp
   control/motion_constraint.cpp
   control/controller.cpp
 )

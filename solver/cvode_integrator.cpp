@@ -352,6 +352,11 @@ void CvodeIntegrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& 
 }
 
 IntegrationStatus CvodeIntegrator::advance(double t_out, Eigen::Ref<Eigen::VectorXd> y) {
+  return advance(t_out, t_out, y);
+}
+
+IntegrationStatus CvodeIntegrator::advance(double t_out, double t_stop,
+                                           Eigen::Ref<Eigen::VectorXd> y) {
   Impl& d = *impl_;
   if (y.size() != d.dimension) {
     throw std::invalid_argument("CvodeIntegrator::advance: y has size " + std::to_string(y.size()) +
@@ -370,23 +375,40 @@ IntegrationStatus CvodeIntegrator::advance(double t_out, Eigen::Ref<Eigen::Vecto
     y = d.StateView();
     return status;
   }
-
-  if (t_out < d.time) {
+  if (!(t_out > d.time) || !(t_stop >= t_out)) {
     status.ok = false;
     status.flag = CV_ILL_INPUT;
     status.message = "CV_ILL_INPUT: t_out = " + std::to_string(t_out) +
-                     " is before the current time " + std::to_string(d.time);
+                     " must lie after the current time " + std::to_string(d.time) +
+                     " and not after t_stop = " + std::to_string(t_stop);
     return status;
   }
 
   d.ClearFailures();
-  // The stop time keeps every step, and every evaluation of f, at or before t_out, which matters
-  // when f is a plant that must not be sampled beyond the communication point.
-  int flag = CVodeSetStopTime(d.cvode_memory, t_out);
+  // One step at a time towards t_stop, which no step passes (so f is never evaluated beyond it),
+  // then y(t_out) from CVODE's interpolating polynomial. CVODE's first step size depends on the
+  // tout it is given, so it is always given t_stop: the steps taken do not depend on t_out, and
+  // a run that stops at intermediate points follows the same steps as one that does not.
+  int flag = CVodeSetStopTime(d.cvode_memory, t_stop);
+  realtype t_internal = d.time;
+  if (flag >= 0) flag = CVodeGetCurrentTime(d.cvode_memory, &t_internal);
+  long steps = 0;  // CVODE's own step limit counts per call, which is one step here
+  while (flag >= 0 && t_internal < t_out) {
+    if (steps++ == d.options.max_steps) {
+      flag = CV_TOO_MUCH_WORK;
+      d.cvode_message = "at t = " + std::to_string(t_internal) + ", mxstep steps (" +
+                        std::to_string(d.options.max_steps) +
+                        ") taken before reaching tout = " + std::to_string(t_out);
+      break;
+    }
+    flag = CVode(d.cvode_memory, t_stop, d.state, &t_internal, CV_ONE_STEP);
+  }
   if (flag >= 0) {
-    realtype t_returned = d.time;
-    flag = CVode(d.cvode_memory, t_out, d.state, &t_returned, CV_NORMAL);
-    d.time = t_returned;
+    if (t_internal > t_out) flag = CVodeGetDky(d.cvode_memory, t_out, 0, d.state);
+    if (flag >= 0) d.time = t_out;
+  } else {
+    CVodeGetCurrentTime(d.cvode_memory, &t_internal);
+    d.time = t_internal;
   }
   d.ReadSessionStats();
   y = d.StateView();

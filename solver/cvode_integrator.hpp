@@ -66,6 +66,10 @@ class CvodeIntegrator {
   // a recoverable failure (CVODE retries with a smaller step); one that persists in time ends the
   // integration with CV_REPTD_RHSFUNC_ERR and "non-finite" in the message.
   IntegrationStatus advance(double t_out, Eigen::Ref<Eigen::VectorXd> y);
+  // The same, but the steps head for t_stop >= t_out (none passes it) and y(t_out) is
+  // interpolated: stopping at intermediate points does not change the steps taken, so output
+  // points between two input changes do not change the solution.
+  IntegrationStatus advance(double t_out, double t_stop, Eigen::Ref<Eigen::VectorXd> y);
 
   // The first step after the next reset(); 0 lets CVODE estimate it. Throws
   // std::invalid_argument if negative or not finite.

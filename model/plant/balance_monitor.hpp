@@ -32,6 +32,20 @@ class BalanceMonitor {
                               const Eigen::Ref<const Eigen::VectorXd>& y);
   const BalanceStatus& status() const { return status_; }
 
+  // Every field, for snapshots (Archive: SnapshotWriter or SnapshotReader).
+  template <class Archive, class Self>
+  static void visit(Archive& a, Self& self) {
+    a("balance.touchdown", self.touchdown_);
+    a("balance.touched", self.touched_);
+    auto& s = self.status_;  // const for a writer
+    a("balance.fallen", s.fallen);
+    a("balance.com_over_support", s.com_over_support);
+    a("balance.foot_in_contact", s.foot_in_contact);
+    a("balance.pelvis_height", s.pelvis_height);
+    a("balance.slip", s.slip);
+    a("balance.slip_max", s.slip_max);
+  }
+
  private:
   std::array<Eigen::Vector2d, kContactCount> touchdown_{};
   std::array<bool, kContactCount> touched_{};

@@ -21,12 +21,17 @@ ClosedLoop::ClosedLoop(const Plant& plant, const ControllerParameters& control,
       controller_(plant, control, initial_state_),
       control_data_(controller_),
       output_(plant.model.nActuated()),
-      inputs_(plant) {
+      inputs_(plant),
+      period_start_state_(initial_state_),
+      warm_start_(Eigen::VectorXd::Zero(QpLayout::kSize)),
+      warm_start_feasible_(Eigen::VectorXd::Zero(QpLayout::kSize)) {
   reset();
 }
 
 void ClosedLoop::reset() {
   simulator_.reset(0.0, initial_state_);
+  period_index_ = -1;
+  period_start_state_ = initial_state_;
   // Seed the warm start and the fallback's "last feasible" contact forces with the standing
   // solution (all targets at the initial pose), so that a QP failure in the very first period
   // still falls back to forces that carry the weight.
@@ -36,19 +41,120 @@ void ClosedLoop::reset() {
                  output_);
 }
 
+void ClosedLoop::setControllerParameters(const ControllerParameters& parameters) {
+  const double period = controller_.params.period;
+  const double posture_frequency = controller_.params.posture_frequency;
+  controller_.params = parameters;
+  controller_.params.period = period;
+  controller_.params.posture_frequency = posture_frequency;
+}
+
 const ControllerOutput& ClosedLoop::control(const ControllerTargets& targets,
                                             bool constraint_enabled) {
+  // The control instant from the count of periods, so that the instants do not drift.
+  const long index = std::lround(simulator_.time() / period());
+  if (index == period_index_) {
+    control_data_.y = warm_start_;
+    control_data_.y_feasible = warm_start_feasible_;
+  } else {
+    period_index_ = index;
+    period_start_state_ = simulator_.state();
+    warm_start_ = control_data_.y;
+    warm_start_feasible_ = control_data_.y_feasible;
+  }
   computeControl(controller_, control_data_, simulator_.state(), targets, constraint_enabled,
                  output_);
   inputs_.tau = output_.tau;
+  simulator_.hold(inputs_);
   return output_;
 }
 
-IntegrationStatus ClosedLoop::advance() {
-  // The next control instant from the count of periods, so that the instants do not drift.
-  const double period = controller_.params.period;
-  const double next = (std::round(simulator_.time() / period) + 1.0) * period;
-  return simulator_.advance(next, inputs_);
+IntegrationStatus ClosedLoop::advanceTo(double t_out) {
+  return simulator_.integrate(t_out, periodEnd());
+}
+
+template <class Archive, class Self>
+void ClosedLoop::visitMemory(Archive& a, Self& self) {
+  a("loop.period_index", self.period_index_);
+  a("loop.period_start_state", self.period_start_state_);
+  a("loop.warm_start", self.warm_start_);
+  a("loop.warm_start_feasible", self.warm_start_feasible_);
+  a("control.warm_start", self.control_data_.y);
+  a("control.feasible", self.control_data_.y_feasible);
+  auto& p = self.controller_.params;
+  a("params.com_kp", p.com_kp);
+  a("params.com_kd", p.com_kd);
+  a("params.hand_kp", p.hand_kp);
+  a("params.hand_kd", p.hand_kd);
+  a("params.hand_kp_rot", p.hand_kp_rot);
+  a("params.hand_kd_rot", p.hand_kd_rot);
+  a("params.waist_kp", p.waist_kp);
+  a("params.waist_kd", p.waist_kd);
+  a("params.weight_com", p.weight_com);
+  a("params.weight_hand", p.weight_hand);
+  a("params.weight_waist", p.weight_waist);
+  a("params.weight_contact", p.weight_contact);
+  a("params.weight_gravity", p.weight_gravity);
+  a("params.domain_radius", p.domain_radius);
+  a("params.constraint_enabled", p.constraint_enabled);
+  a("params.friction", p.friction);
+  a("params.contact_margin", p.contact_margin);
+  a("params.wrench_force_bound", p.wrench_force_bound);
+  a("params.wrench_moment_bound", p.wrench_moment_bound);
+  auto& o = self.output_;
+  a("out.tau", o.tau);
+  a("out.posture_reference", o.posture_reference);
+  a("out.U_com", o.constraint.U_com);
+  a("out.U_com_max", o.constraint.U_com_max);
+  a("out.theta1", o.constraint.theta1);
+  a("out.bound", o.constraint.bound);
+  a("out.U_low", o.constraint.U_low);
+  a("out.U_low_constrained", o.constraint.U_low_constrained);
+  a("out.alpha", o.constraint.alpha);
+  a("out.active", o.constraint.active);
+  a("out.lhand_constrained", o.lhand_constrained);
+  a("out.rhand_constrained", o.rhand_constrained);
+  a("out.lhand", o.lhand);
+  a("out.rhand", o.rhand);
+  a("out.com", o.com);
+  a("out.com_velocity", o.com_velocity);
+  a("out.kinetic_energy", o.kinetic_energy);
+  a("out.com_force", o.com_force);
+  a("out.lhand_wrench", o.lhand_wrench);
+  a("out.rhand_wrench", o.rhand_wrench);
+  a("out.contact_forces", o.contact_forces);
+  a("out.qp.status", o.qp.status);
+  a("out.qp.nlopt_code", o.qp.nlopt_code);
+  a("out.qp.iterations", o.qp.iterations);
+  a("out.qp.equality_residual", o.qp.equality_residual);
+  a("out.qp.inequality_violation", o.qp.inequality_violation);
+  a("out.qp.stationarity_residual", o.qp.stationarity_residual);
+  a("out.qp.complementarity", o.qp.complementarity);
+  a("out.qp.message", o.qp.message);
+  a("out.fallback", o.fallback);
+  PlantSimulator::visitMemory(a, self.simulator_);
+}
+
+void ClosedLoop::save(SnapshotWriter& archive) const {
+  archive("loop.time", simulator_.time());
+  visitMemory(archive, *this);
+}
+
+void ClosedLoop::restore(SnapshotReader& archive) {
+  double time = 0.0;
+  archive("loop.time", time);
+  visitMemory(archive, *this);
+  // Replay the period from its start with the held torques (CVODE restarts at every control
+  // instant where the torques jump, so its history starts there too), then put back the
+  // monitor's memory, which the replay's evaluations would otherwise have advanced.
+  SnapshotWriter monitor;
+  PlantSimulator::visitMemory(monitor, simulator_);
+  inputs_.tau = output_.tau;
+  const double start = period_index_ < 0 ? 0.0 : periodStart();
+  simulator_.restartAt(start, period_start_state_, inputs_);
+  if (time > start) simulator_.integrate(time, periodEnd());
+  SnapshotReader replayed(monitor.bytes().data(), monitor.bytes().size());
+  PlantSimulator::visitMemory(replayed, simulator_);
 }
 
 }  // namespace vh

@@ -37,7 +37,7 @@ void PlantSimulator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y
   evaluate();
 }
 
-IntegrationStatus PlantSimulator::advance(double t_next, const PlantInputs& inputs) {
+void PlantSimulator::hold(const PlantInputs& inputs) {
   // A jump in the inputs is a discontinuity of f: CVODE's BDF history across it fails the error
   // test down to the minimum step (measured: tests/benchmarks/plant_benchmark.cpp), so CVODE
   // restarts there; while the inputs stay the same it continues with its history.
@@ -50,17 +50,32 @@ IntegrationStatus PlantSimulator::advance(double t_next, const PlantInputs& inpu
                     changed(inputs.servo_stiffness, inputs_.servo_stiffness) ||
                     changed(inputs.servo_damping, inputs_.servo_damping) ||
                     changed(inputs.root_force, inputs_.root_force);
+  if (options_.reinit_each_advance || (jump && !options_.continue_through_jumps)) {
+    restartAt(integrator_.time(), y_, inputs);
+  } else {
+    copyInputs(inputs);
+  }
+}
+
+void PlantSimulator::restartAt(double t, const Eigen::Ref<const Eigen::VectorXd>& y,
+                               const PlantInputs& inputs) {
+  copyInputs(inputs);
+  y_ = y;
+  integrator_.setInitialStep(
+      0.0);  // CVODE's estimate: a hint from the last step measured no faster
+  integrator_.reset(t, y_);
+}
+
+void PlantSimulator::copyInputs(const PlantInputs& inputs) {
   inputs_.tau = inputs.tau;
   inputs_.servo_reference = inputs.servo_reference;
   inputs_.servo_stiffness = inputs.servo_stiffness;
   inputs_.servo_damping = inputs.servo_damping;
   inputs_.root_force = inputs.root_force;
-  if (options_.reinit_each_advance || (jump && !options_.continue_through_jumps)) {
-    integrator_.setInitialStep(
-        0.0);  // CVODE's estimate: a hint from the last step measured no faster
-    integrator_.reset(integrator_.time(), y_);
-  }
-  const IntegrationStatus status = integrator_.advance(t_next, y_);
+}
+
+IntegrationStatus PlantSimulator::integrate(double t_out, double t_stop) {
+  const IntegrationStatus status = integrator_.advance(t_out, t_stop, y_);
   evaluate();
   return status;
 }

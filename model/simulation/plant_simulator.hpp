@@ -56,9 +56,21 @@ class PlantSimulator {
 
   // Starts from state y0 at time t0 (CVODE re-initialised); the energy reference is y0.
   void reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y0);
-  // Integrates to t_next with the inputs held from now on. On failure the state is the last one
-  // CVODE reached and the status says where and why.
-  IntegrationStatus advance(double t_next, const PlantInputs& inputs);
+  // Integrates to t_next with the inputs held from now on: hold(inputs), then integrate(t_next).
+  // On failure the state is the last one CVODE reached and the status says where and why.
+  IntegrationStatus advance(double t_next, const PlantInputs& inputs) {
+    hold(inputs);
+    return integrate(t_next, t_next);
+  }
+  // The inputs held from the current state on (a control instant). CVODE restarts here if they
+  // jump (or always, with reinit_each_advance).
+  void hold(const PlantInputs& inputs);
+  // Integrates towards t_stop, the end of the stretch of held inputs, and stops at
+  // t_out <= t_stop; intermediate stops do not change the steps CVODE takes.
+  IntegrationStatus integrate(double t_out, double t_stop);
+  // Restarts CVODE at (t, y) with these inputs held, keeping the energy reference and the
+  // balance monitor (a restored snapshot replays its period from here).
+  void restartAt(double t, const Eigen::Ref<const Eigen::VectorXd>& y, const PlantInputs& inputs);
 
   const Plant& plant() const { return plant_; }
   const Eigen::VectorXd& state() const { return y_; }
@@ -73,7 +85,15 @@ class PlantSimulator {
   double energyBalanceError();
   const BalanceStatus& balance() const { return monitor_.status(); }
 
+  // The energy reference and the balance monitor, for snapshots.
+  template <class Archive, class Self>
+  static void visitMemory(Archive& archive, Self& self) {
+    archive("plant.initial_energy", self.initial_energy_);
+    BalanceMonitor::visit(archive, self.monitor_);
+  }
+
  private:
+  void copyInputs(const PlantInputs& inputs);  // element-wise: no allocation
   const Plant& plant_;
   PlantSimulatorOptions options_;
   PlantData data_;

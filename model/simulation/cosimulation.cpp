@@ -1,0 +1,167 @@
+#include "simulation/cosimulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "dynamics/center_of_mass.hpp"
+#include "dynamics/energy.hpp"
+#include "dynamics/kinematics.hpp"
+#include "multibody/urdf_loader.hpp"
+
+namespace vh {
+namespace {
+
+PlantSimulatorOptions integrationOptions(const CoSimulationSettings& settings) {
+  PlantSimulatorOptions options;
+  options.integrator.rtol = settings.rtol;
+  options.integrator.atol = settings.atol;
+  // A restart at every control instant, whether the torques moved or not: CVODE's history
+  // then begins at the period's start, which is what lets a restored snapshot replay its
+  // period exactly (and in the closed loop the torques jump at every instant anyway).
+  options.reinit_each_advance = true;
+  return options;
+}
+
+}  // namespace
+
+CoSimulation::CoSimulation(const CoSimulationSettings& settings)
+    : settings_(settings),
+      plant_(loadUrdfModel(settings.urdf_path), settings.plant),
+      loop_(plant_, settings.control, integrationOptions(settings)),
+      kinematics_(plant_.model),
+      parameters_(settings.control) {
+  const Model& model = plant_.model;
+  lhand_frame_ = model.frameId("lhand");
+  rhand_frame_ = model.frameId("rhand");
+  forwardKinematics(model, kinematics_, loop_.initialState().head(model.nq));
+  updateFramePlacements(model, kinematics_);
+  shoulder_height_ = kinematics_.oMf[model.frameId("l_shoulder_flex_link")].p.z();
+  mass_ = model.total_mass;
+  reset();
+}
+
+void CoSimulation::reset() {
+  loop_.reset();
+  parameters_ = settings_.control;
+  loop_.setControllerParameters(parameters_);
+  inputs_ = CoSimulationInputs();
+  inputs_.targets = initialTargets();
+  inputs_.constraint_enabled = settings_.control.constraint_enabled;
+  control_stale_ = true;
+  outputs_stale_ = true;
+}
+
+void CoSimulation::setInputs(const CoSimulationInputs& inputs) {
+  if (inputs == inputs_) return;
+  inputs_ = inputs;
+  control_stale_ = true;
+  outputs_stale_ = true;
+}
+
+void CoSimulation::setControllerParameters(const ControllerParameters& parameters) {
+  parameters_ = parameters;
+  parameters_.period = settings_.control.period;
+  parameters_.posture_frequency = settings_.control.posture_frequency;
+  control_stale_ = true;
+  outputs_stale_ = true;
+}
+
+void CoSimulation::ensureControl() {
+  const bool period_over = loop_.periodIndex() < 0 || loop_.time() >= loop_.periodEnd();
+  const bool recompute = control_stale_ && loop_.time() == loop_.periodStart();
+  if (!period_over && !recompute) return;
+  loop_.setControllerParameters(parameters_);
+  loop_.control(inputs_.targets, inputs_.constraint_enabled);
+  control_stale_ = false;
+  outputs_stale_ = true;
+}
+
+IntegrationStatus CoSimulation::advanceTo(double t_end) {
+  IntegrationStatus status;
+  status.t_reached = time();
+  if (!std::isfinite(t_end) || t_end < time()) {
+    status.ok = false;
+    status.message =
+        "cannot advance from t = " + std::to_string(time()) + " to t = " + std::to_string(t_end);
+    return status;
+  }
+  const double snap = 1e-9 * loop_.period();
+  while (time() < t_end - snap) {
+    ensureControl();
+    const double end = loop_.periodEnd();
+    const double stop = end - t_end <= snap ? end : t_end;
+    status = loop_.advanceTo(stop);
+    outputs_stale_ = true;
+    if (!status.ok) return status;
+  }
+  status.t_reached = time();
+  return status;
+}
+
+const ControllerOutput& CoSimulation::control() {
+  ensureControl();
+  return loop_.lastControl();
+}
+
+const CoSimulationOutputs& CoSimulation::outputs() {
+  ensureControl();
+  if (outputs_stale_) updateOutputs();
+  return outputs_;
+}
+
+void CoSimulation::updateOutputs() {
+  const Model& model = plant_.model;
+  PlantSimulator& simulator = loop_.plant();
+  const PlantData& data = simulator.data();  // evaluated at the current state by the simulator
+  const StateLayout& layout = plant_.layout;
+  const Eigen::VectorXd& y = loop_.state();
+  outputs_.q = data.q_unit;
+  outputs_.v = y.segment(layout.v, layout.nv);
+  centerOfMass(model, kinematics_, outputs_.q, outputs_.v);
+  outputs_.com = kinematics_.com;
+  outputs_.com_velocity = kinematics_.vcom;
+  updateFramePlacements(model, kinematics_);
+  outputs_.lhand = kinematics_.oMf[lhand_frame_].p;
+  outputs_.rhand = kinematics_.oMf[rhand_frame_].p;
+  outputs_.com_distance = (outputs_.com - inputs_.targets.com).norm();
+  outputs_.com_in_domain = outputs_.com_distance <= parameters_.domain_radius;
+  outputs_.kinetic_energy = kineticEnergy(model, kinematics_, outputs_.q, outputs_.v);
+  outputs_.balance_error = simulator.energyBalanceError();
+  for (int j = 0; j < kContactCount; ++j) outputs_.normal_force[j] = data.contacts[j].normal_force;
+  outputs_.slip_max = simulator.balance().slip_max;
+  outputs_.fallen = simulator.balance().fallen;
+  outputs_stale_ = false;
+}
+
+void CoSimulation::save(SnapshotWriter& archive) const {
+  archive("model.nq", plant_.model.nq);
+  archive("model.nv", plant_.model.nv);
+  archive("inputs.com", inputs_.targets.com);
+  archive("inputs.lhand", inputs_.targets.lhand);
+  archive("inputs.rhand", inputs_.targets.rhand);
+  archive("inputs.constraint_enabled", inputs_.constraint_enabled);
+  archive("control_stale", control_stale_);
+  loop_.save(archive);
+}
+
+void CoSimulation::restore(SnapshotReader& archive) {
+  int nq = 0, nv = 0;
+  archive("model.nq", nq);
+  archive("model.nv", nv);
+  if (nq != plant_.model.nq || nv != plant_.model.nv)
+    throw SnapshotError("the state is of a body with nq " + std::to_string(nq) + ", nv " +
+                        std::to_string(nv) + "; this instance's has nq " +
+                        std::to_string(plant_.model.nq) + ", nv " +
+                        std::to_string(plant_.model.nv));
+  archive("inputs.com", inputs_.targets.com);
+  archive("inputs.lhand", inputs_.targets.lhand);
+  archive("inputs.rhand", inputs_.targets.rhand);
+  archive("inputs.constraint_enabled", inputs_.constraint_enabled);
+  archive("control_stale", control_stale_);
+  loop_.restore(archive);
+  parameters_ = loop_.controller().params;
+  outputs_stale_ = true;
+}
+
+}  // namespace vh
