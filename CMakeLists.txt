@@ -39,6 +39,8 @@ endfunction()
 
 add_subdirectory(model)
 add_subdirectory(solver)
+add_subdirectory(fmu)
+add_subdirectory(modelDescription)
 add_subdirectory(examples)
 if(VH_BUILD_TESTS)
   enable_testing()

@@ -49,4 +49,29 @@ struct ControllerParameters {
   double wrench_moment_bound = 500.0;
 };
 
+// Every tunable field, for snapshots (Archive: SnapshotWriter or SnapshotReader); the period
+// and the posture frequency are fixed when a controller is built.
+template <class Archive, class Parameters>
+void visitControllerParameters(Archive& a, Parameters& p) {
+  a("params.com_kp", p.com_kp);
+  a("params.com_kd", p.com_kd);
+  a("params.hand_kp", p.hand_kp);
+  a("params.hand_kd", p.hand_kd);
+  a("params.hand_kp_rot", p.hand_kp_rot);
+  a("params.hand_kd_rot", p.hand_kd_rot);
+  a("params.waist_kp", p.waist_kp);
+  a("params.waist_kd", p.waist_kd);
+  a("params.weight_com", p.weight_com);
+  a("params.weight_hand", p.weight_hand);
+  a("params.weight_waist", p.weight_waist);
+  a("params.weight_contact", p.weight_contact);
+  a("params.weight_gravity", p.weight_gravity);
+  a("params.domain_radius", p.domain_radius);
+  a("params.constraint_enabled", p.constraint_enabled);
+  a("params.friction", p.friction);
+  a("params.contact_margin", p.contact_margin);
+  a("params.wrench_force_bound", p.wrench_force_bound);
+  a("params.wrench_moment_bound", p.wrench_moment_bound);
+}
+
 }  // namespace vh

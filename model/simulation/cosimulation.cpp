@@ -142,6 +142,7 @@ void CoSimulation::save(SnapshotWriter& archive) const {
   archive("inputs.rhand", inputs_.targets.rhand);
   archive("inputs.constraint_enabled", inputs_.constraint_enabled);
   archive("control_stale", control_stale_);
+  visitControllerParameters(archive, parameters_);
   loop_.save(archive);
 }
 
@@ -159,8 +160,8 @@ void CoSimulation::restore(SnapshotReader& archive) {
   archive("inputs.rhand", inputs_.targets.rhand);
   archive("inputs.constraint_enabled", inputs_.constraint_enabled);
   archive("control_stale", control_stale_);
+  visitControllerParameters(archive, parameters_);
   loop_.restore(archive);
-  parameters_ = loop_.controller().params;
   outputs_stale_ = true;
 }
 

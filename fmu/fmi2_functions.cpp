@@ -1,0 +1,320 @@
+// The exported FMI 2.0 functions: each checks its instance pointer, forwards to Instance, and
+// turns any exception into an error status with a logged message. Nothing else is exported
+// (fmu/exported_symbols.map).
+#include <cstring>
+#include <exception>
+#include <new>
+#include <string>
+
+#include "fmu/instance.hpp"
+
+namespace {
+
+using vh::fmu::Instance;
+
+// fmuResourceLocation is a URI; a local file one ("file:///path" or "file:/path") gives a path.
+bool resourceDirectory(const char* uri, std::string& directory) {
+  if (uri == nullptr) return false;
+  std::string text = uri;
+  if (text.rfind("file://", 0) == 0)
+    text = text.substr(7);
+  else if (text.rfind("file:", 0) == 0)
+    text = text.substr(5);
+  else
+    return false;
+  std::string decoded;  // percent-decoding (spaces and the like)
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '%' && i + 2 < text.size()) {
+      decoded += static_cast<char>(std::stoi(text.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      decoded += text[i];
+    }
+  }
+  while (decoded.size() > 1 && decoded.back() == '/') decoded.pop_back();
+  directory = decoded;
+  return true;
+}
+
+template <class Call>
+fmi2Status guarded(fmi2Component c, const char* function, Call&& call) {
+  if (c == nullptr) return fmi2Error;  // no instance, so no logger to say why
+  Instance& instance = *static_cast<Instance*>(c);
+  try {
+    return call(instance);
+  } catch (const std::bad_alloc&) {
+    instance.log(fmi2Fatal, vh::fmu::LogCategory::kError,
+                 std::string(function) + ": out of memory");
+    return fmi2Fatal;
+  } catch (const std::exception& e) {
+    return instance.refuse(std::string(function) + ": " + e.what());
+  }
+}
+
+void logWithoutInstance(const fmi2CallbackFunctions* functions, fmi2String name,
+                        const std::string& message) {
+  if (functions == nullptr || functions->logger == nullptr) return;
+  std::string escaped;
+  for (char ch : message) {
+    escaped += ch;
+    if (ch == '%') escaped += '%';
+  }
+  functions->logger(functions->componentEnvironment, name ? name : "", fmi2Error, "logStatusError",
+                    escaped.c_str());
+}
+
+}  // namespace
+
+extern "C" {
+
+const char* fmi2GetTypesPlatform(void) {
+  return "default";
+}
+const char* fmi2GetVersion(void) {
+  return "2.0";
+}
+
+fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
+                              fmi2String fmuResourceLocation,
+                              const fmi2CallbackFunctions* functions, fmi2Boolean,
+                              fmi2Boolean loggingOn) {
+  const std::string name = instanceName ? instanceName : "";
+  if (functions == nullptr) return nullptr;
+  if (name.empty()) {
+    logWithoutInstance(functions, instanceName, "fmi2Instantiate: instanceName is empty");
+    return nullptr;
+  }
+  if (fmuType != fmi2CoSimulation) {
+    logWithoutInstance(functions, instanceName,
+                       "fmi2Instantiate: fmuType = " + std::to_string(fmuType) +
+                           ": this FMU is for co-simulation only (fmi2CoSimulation = 1)");
+    return nullptr;
+  }
+  const std::string guid = vh::fmu::interfaceGuid();
+  if (fmuGUID == nullptr || guid != fmuGUID) {
+    logWithoutInstance(functions, instanceName,
+                       std::string("fmi2Instantiate: GUID '") + (fmuGUID ? fmuGUID : "NULL") +
+                           "' does not match this binary's " + guid);
+    return nullptr;
+  }
+  std::string directory;
+  if (!resourceDirectory(fmuResourceLocation, directory)) {
+    logWithoutInstance(functions, instanceName,
+                       std::string("fmi2Instantiate: fmuResourceLocation '") +
+                           (fmuResourceLocation ? fmuResourceLocation : "NULL") +
+                           "' is not a file URI (file:///...)");
+    return nullptr;
+  }
+  try {
+    return new Instance(name, directory, *functions, loggingOn == fmi2True);
+  } catch (const std::exception& e) {
+    logWithoutInstance(functions, instanceName, std::string("fmi2Instantiate: ") + e.what());
+    return nullptr;
+  }
+}
+
+void fmi2FreeInstance(fmi2Component c) {
+  delete static_cast<Instance*>(c);
+}
+
+fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories,
+                               const fmi2String categories[]) {
+  return guarded(c, "fmi2SetDebugLogging", [&](Instance& i) {
+    return i.setDebugLogging(loggingOn == fmi2True, nCategories, categories);
+  });
+}
+
+fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
+                               fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime) {
+  return guarded(c, "fmi2SetupExperiment", [&](Instance& i) {
+    return i.setupExperiment(toleranceDefined == fmi2True, tolerance, startTime,
+                             stopTimeDefined == fmi2True, stopTime);
+  });
+}
+
+fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
+  return guarded(c, "fmi2EnterInitializationMode",
+                 [](Instance& i) { return i.enterInitializationMode(); });
+}
+
+fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
+  return guarded(c, "fmi2ExitInitializationMode",
+                 [](Instance& i) { return i.exitInitializationMode(); });
+}
+
+fmi2Status fmi2Terminate(fmi2Component c) {
+  return guarded(c, "fmi2Terminate", [](Instance& i) { return i.terminate(); });
+}
+
+fmi2Status fmi2Reset(fmi2Component c) {
+  return guarded(c, "fmi2Reset", [](Instance& i) { return i.reset(); });
+}
+
+fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                       fmi2Real value[]) {
+  return guarded(c, "fmi2GetReal", [&](Instance& i) { return i.getReal(vr, nvr, value); });
+}
+
+fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                          fmi2Integer value[]) {
+  return guarded(c, "fmi2GetInteger", [&](Instance& i) { return i.getInteger(vr, nvr, value); });
+}
+
+fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                          fmi2Boolean value[]) {
+  return guarded(c, "fmi2GetBoolean", [&](Instance& i) { return i.getBoolean(vr, nvr, value); });
+}
+
+fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                         fmi2String value[]) {
+  return guarded(c, "fmi2GetString", [&](Instance& i) { return i.getString(vr, nvr, value); });
+}
+
+fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                       const fmi2Real value[]) {
+  return guarded(c, "fmi2SetReal", [&](Instance& i) { return i.setReal(vr, nvr, value); });
+}
+
+fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                          const fmi2Integer value[]) {
+  return guarded(c, "fmi2SetInteger", [&](Instance& i) { return i.setInteger(vr, nvr, value); });
+}
+
+fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                          const fmi2Boolean value[]) {
+  return guarded(c, "fmi2SetBoolean", [&](Instance& i) { return i.setBoolean(vr, nvr, value); });
+}
+
+fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
+                         const fmi2String value[]) {
+  return guarded(c, "fmi2SetString", [&](Instance& i) { return i.setString(vr, nvr, value); });
+}
+
+fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* state) {
+  return guarded(c, "fmi2GetFMUstate", [&](Instance& i) { return i.getState(state); });
+}
+
+fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate state) {
+  return guarded(c, "fmi2SetFMUstate", [&](Instance& i) { return i.setState(state); });
+}
+
+fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* state) {
+  return guarded(c, "fmi2FreeFMUstate", [&](Instance& i) { return i.freeState(state); });
+}
+
+fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate state, size_t* size) {
+  return guarded(c, "fmi2SerializedFMUstateSize",
+                 [&](Instance& i) { return i.serializedStateSize(state, size); });
+}
+
+fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte serializedState[],
+                                 size_t size) {
+  return guarded(c, "fmi2SerializeFMUstate",
+                 [&](Instance& i) { return i.serializeState(state, serializedState, size); });
+}
+
+fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size,
+                                   fmi2FMUstate* state) {
+  return guarded(c, "fmi2DeSerializeFMUstate",
+                 [&](Instance& i) { return i.deserializeState(serializedState, size, state); });
+}
+
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference[], size_t,
+                                        const fmi2ValueReference[], size_t, const fmi2Real[],
+                                        fmi2Real[]) {
+  return guarded(c, "fmi2GetDirectionalDerivative", [](Instance& i) {
+    return i.unsupported("fmi2GetDirectionalDerivative", "providesDirectionalDerivative=false");
+  });
+}
+
+// Model exchange: not this FMU's type.
+#define VH_MODEL_EXCHANGE_ONLY(name)                                              \
+  return guarded(c, name, [](Instance& i) {                                       \
+    return i.unsupported(name, "this is a co-simulation FMU (no ModelExchange)"); \
+  })
+
+fmi2Status fmi2EnterEventMode(fmi2Component c) {
+  VH_MODEL_EXCHANGE_ONLY("fmi2EnterEventMode");
+}
+fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo*) {
+  VH_MODEL_EXCHANGE_ONLY("fmi2NewDiscreteStates");
+}
+fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) {
+  VH_MODEL_EXCHANGE_ONLY("fmi2EnterContinuousTimeMode");
+}
+fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean, fmi2Boolean*, fmi2Boolean*) {
+  VH_MODEL_EXCHANGE_ONLY("fmi2CompletedIntegratorStep");
+}
+fmi2Status fmi2SetTime(fmi2Component c, fmi2Real) {
+  VH_MODEL_EXCHANGE_ONLY("fmi2SetTime");
+}
+fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real[], size_t) {
+  VH_MODEL_EXCHANGE_ONLY("fmi2SetContinuousStates");
+}
+fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real[], size_t) {
+  VH_MODEL_EXCHANGE_ONLY("fmi2GetDerivatives");
+}
+fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real[], size_t) {
+  VH_MODEL_EXCHANGE_ONLY("fmi2GetEventIndicators");
+}
+fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real[], size_t) {
+  VH_MODEL_EXCHANGE_ONLY("fmi2GetContinuousStates");
+}
+fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real[], size_t) {
+  VH_MODEL_EXCHANGE_ONLY("fmi2GetNominalsOfContinuousStates");
+}
+
+fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t,
+                                       const fmi2Integer[], const fmi2Real[]) {
+  return guarded(c, "fmi2SetRealInputDerivatives", [](Instance& i) {
+    return i.unsupported("fmi2SetRealInputDerivatives",
+                         "canInterpolateInputs=false: inputs are held over each step");
+  });
+}
+
+fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t,
+                                        const fmi2Integer[], fmi2Real[]) {
+  return guarded(c, "fmi2GetRealOutputDerivatives", [](Instance& i) {
+    return i.unsupported("fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder=0");
+  });
+}
+
+fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
+                      fmi2Real communicationStepSize, fmi2Boolean) {
+  return guarded(c, "fmi2DoStep", [&](Instance& i) {
+    return i.doStep(currentCommunicationPoint, communicationStepSize);
+  });
+}
+
+fmi2Status fmi2CancelStep(fmi2Component c) {
+  return guarded(c, "fmi2CancelStep", [](Instance& i) {
+    return i.unsupported("fmi2CancelStep", "fmi2DoStep never returns fmi2Pending");
+  });
+}
+
+fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status* value) {
+  return guarded(c, "fmi2GetStatus", [&](Instance& i) { return i.getStatus(s, value); });
+}
+
+fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real* value) {
+  return guarded(c, "fmi2GetRealStatus", [&](Instance& i) { return i.getRealStatus(s, value); });
+}
+
+fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind, fmi2Integer*) {
+  return guarded(c, "fmi2GetIntegerStatus", [](Instance& i) {
+    return i.unsupported("fmi2GetIntegerStatus", "no Integer status kind is defined");
+  });
+}
+
+fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean* value) {
+  return guarded(c, "fmi2GetBooleanStatus",
+                 [&](Instance& i) { return i.getBooleanStatus(s, value); });
+}
+
+fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind, fmi2String*) {
+  return guarded(c, "fmi2GetStringStatus", [](Instance& i) {
+    return i.unsupported("fmi2GetStringStatus", "fmi2DoStep never returns fmi2Pending");
+  });
+}
+
+}  // extern "C"

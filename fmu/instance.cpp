@@ -1,0 +1,610 @@
+#include "fmu/instance.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+
+#include "multibody/model_error.hpp"
+
+namespace vh::fmu {
+namespace {
+
+constexpr unsigned kAnyLive =
+    kInstantiated | kInitialization | kStepComplete | kStepFailed | kTerminated | kError;
+constexpr unsigned kReadable = kInitialization | kStepComplete | kStepFailed | kTerminated | kError;
+
+const char* kCategoryNames[4] = {"logStatusError", "logStatusWarning", "logEvents", "logAll"};
+
+std::string number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
+  return buffer;
+}
+
+std::string rangeText(const Variable& v) {
+  return std::string(v.min_exclusive ? "(" : "[") + number(v.min) + ", " +
+         (std::isinf(v.max) ? std::string("inf)") : number(v.max) + "]");
+}
+
+// The fixed settings, which need a new simulation when they change.
+bool sameFixedSettings(const CoSimulationSettings& a, const CoSimulationSettings& b) {
+  return a.urdf_path == b.urdf_path && a.plant.contact.friction == b.plant.contact.friction &&
+         a.plant.contact.stiffness == b.plant.contact.stiffness &&
+         a.plant.contact.damping == b.plant.contact.damping &&
+         a.control.period == b.control.period &&
+         a.control.posture_frequency == b.control.posture_frequency && a.rtol == b.rtol &&
+         a.atol == b.atol;
+}
+
+// The FMU state handed to the master: the serialized bytes (one format for both uses).
+struct StateBlob {
+  std::vector<std::uint8_t> bytes;
+};
+
+}  // namespace
+
+Instance::Instance(std::string name, std::string resource_directory,
+                   const fmi2CallbackFunctions& callbacks, bool logging_on)
+    : name_(std::move(name)),
+      resource_directory_(std::move(resource_directory)),
+      callbacks_(callbacks),
+      assigned_(variables().size(), false) {
+  if (logging_on) category_on_[2] = category_on_[3] = true;
+  CoSimulationSettings settings;
+  settings.urdf_path = resource_directory_ + "/virtual_human.urdf";
+  simulation_ = std::make_unique<CoSimulation>(settings);
+  defaults_ = defaultValues(settings.urdf_path, *simulation_);
+  values_ = defaults_;
+  log(fmi2OK, LogCategory::kEvents, "instantiated: body from " + settings.urdf_path);
+}
+
+void Instance::log(fmi2Status status, LogCategory category, const std::string& message) const {
+  if (callbacks_.logger == nullptr || !category_on_[static_cast<int>(category)]) return;
+  std::string escaped;
+  for (char c : message) {
+    escaped += c;
+    if (c == '%') escaped += '%';
+  }
+  callbacks_.logger(callbacks_.componentEnvironment, name_.c_str(), status,
+                    kCategoryNames[static_cast<int>(category)], escaped.c_str());
+}
+
+fmi2Status Instance::refuse(const std::string& message) const {
+  log(fmi2Error, LogCategory::kError, message);
+  return fmi2Error;
+}
+
+bool Instance::allowed(const char* function, unsigned phases) const {
+  if (phase_ & phases) {
+    log(fmi2OK, LogCategory::kAll, std::string(function) + " called");
+    return true;
+  }
+  const char* state = phase_ == kInstantiated     ? "instantiated"
+                      : phase_ == kInitialization ? "initialization mode"
+                      : phase_ == kStepComplete   ? "step complete"
+                      : phase_ == kStepFailed     ? "step failed"
+                      : phase_ == kTerminated     ? "terminated"
+                                                  : "error";
+  refuse(std::string("illegal call: ") + function + " is not allowed in state '" + state + "'");
+  return false;
+}
+
+double Instance::time() const {
+  return start_time_ + (simulation_ ? simulation_->time() : 0.0);
+}
+
+fmi2Status Instance::setDebugLogging(bool logging_on, size_t count, const fmi2String categories[]) {
+  if (!allowed("fmi2SetDebugLogging", kAnyLive)) return fmi2Error;
+  if (count == 0) {
+    for (bool& on : category_on_) on = logging_on;
+    return fmi2OK;
+  }
+  if (categories == nullptr) return refuse("fmi2SetDebugLogging: categories is NULL");
+  for (size_t i = 0; i < count; ++i) {
+    const std::string wanted = categories[i] ? categories[i] : "";
+    bool known = false;
+    for (int k = 0; k < 4; ++k) {
+      if (wanted == kCategoryNames[k]) {
+        category_on_[k] = logging_on;
+        known = true;
+      }
+    }
+    if (!known)
+      return refuse("fmi2SetDebugLogging: unknown log category '" + wanted +
+                    "' (known: logStatusError, logStatusWarning, logEvents, logAll)");
+  }
+  return fmi2OK;
+}
+
+fmi2Status Instance::setupExperiment(bool tolerance_defined, double tolerance, double start_time,
+                                     bool stop_time_defined, double stop_time) {
+  if (!allowed("fmi2SetupExperiment", kInstantiated)) return fmi2Error;
+  if (!std::isfinite(start_time))
+    return refuse("fmi2SetupExperiment: startTime = " + number(start_time) + " is not finite");
+  if (stop_time_defined && !(stop_time >= start_time))
+    return refuse("fmi2SetupExperiment: stopTime = " + number(stop_time) +
+                  " is before startTime = " + number(start_time));
+  if (tolerance_defined && !(tolerance > 0.0 && tolerance < 1.0))
+    return refuse("fmi2SetupExperiment: tolerance = " + number(tolerance) +
+                  " is out of its range (0, 1)");
+  if (tolerance_defined) {
+    values_.settings.rtol = tolerance;
+    log(fmi2OK, LogCategory::kEvents, "solver.rtol = " + number(tolerance) + " (tolerance)");
+  }
+  start_time_ = start_time;
+  stop_time_defined_ = stop_time_defined;
+  stop_time_ = stop_time;
+  last_successful_time_ = start_time;
+  return fmi2OK;
+}
+
+void Instance::ensureSimulation() {
+  CoSimulationSettings wanted = values_.settings;
+  wanted.urdf_path = values_.urdf.empty() ? defaults_.settings.urdf_path : values_.urdf;
+  wanted.control.friction = wanted.plant.contact.friction;
+  if (!simulation_ || !sameFixedSettings(simulation_->settings(), wanted)) {
+    simulation_.reset();
+    auto built = std::make_unique<CoSimulation>(wanted);
+    const Model& model = built->plant().model;
+    if (model.nq != kInterfaceNq || model.nv != kInterfaceNv)
+      throw ModelError("model.urdf = '" + wanted.urdf_path + "': the body has nq = " +
+                       std::to_string(model.nq) + ", nv = " + std::to_string(model.nv) +
+                       "; this FMU's interface is for nq = 46, nv = 45 (6 root + 39 joints)");
+    simulation_ = std::move(built);
+    log(fmi2OK, LogCategory::kEvents, "simulation built: body from " + wanted.urdf_path);
+    // Targets the master did not set follow this body's standing pose.
+    FmuValues fresh = defaultValues(wanted.urdf_path, *simulation_);
+    const std::vector<Variable>& table = variables();
+    for (std::size_t i = 0; i < table.size(); ++i)
+      if (table[i].causality == Causality::kInput && table[i].real && !assigned_[i])
+        table[i].real(values_, table[i].index) = table[i].real(fresh, table[i].index);
+  }
+  simulation_->setControllerParameters(values_.settings.control);
+  simulation_->setInputs(values_.inputs);
+}
+
+fmi2Status Instance::enterInitializationMode() {
+  if (!allowed("fmi2EnterInitializationMode", kInstantiated)) return fmi2Error;
+  phase_ = kInitialization;
+  return fmi2OK;
+}
+
+fmi2Status Instance::exitInitializationMode() {
+  if (!allowed("fmi2ExitInitializationMode", kInitialization)) return fmi2Error;
+  try {
+    ensureSimulation();
+  } catch (const std::exception& e) {
+    phase_ = kError;
+    return refuse(std::string("fmi2ExitInitializationMode: ") + e.what());
+  }
+  phase_ = kStepComplete;
+  terminated_ = false;
+  last_successful_time_ = time();
+  log(fmi2OK, LogCategory::kEvents, "initialized at t = " + number(time()));
+  return fmi2OK;
+}
+
+fmi2Status Instance::terminate() {
+  if (!allowed("fmi2Terminate", kStepComplete | kStepFailed)) return fmi2Error;
+  phase_ = kTerminated;
+  return fmi2OK;
+}
+
+fmi2Status Instance::reset() {
+  if (!allowed("fmi2Reset", kAnyLive)) return fmi2Error;
+  values_ = defaults_;
+  assigned_.assign(assigned_.size(), false);
+  start_time_ = 0.0;
+  stop_time_defined_ = false;
+  last_successful_time_ = 0.0;
+  terminated_ = false;
+  phase_ = kInstantiated;
+  try {
+    ensureSimulation();  // the same simulation if its fixed settings are the defaults
+    simulation_->reset();
+    simulation_->setControllerParameters(values_.settings.control);
+    simulation_->setInputs(values_.inputs);
+  } catch (const std::exception& e) {
+    phase_ = kError;
+    return refuse(std::string("fmi2Reset: ") + e.what());
+  }
+  log(fmi2OK, LogCategory::kEvents, "reset: back to the state after instantiation");
+  return fmi2OK;
+}
+
+const Variable* Instance::lookup(fmi2ValueReference vr, VariableType type,
+                                 const char* function) const {
+  const std::vector<Variable>& table = variables();
+  if (vr >= table.size()) {
+    refuse(std::string(function) + ": value reference " + std::to_string(vr) +
+           " does not exist (0.." + std::to_string(table.size() - 1) + ")");
+    return nullptr;
+  }
+  const Variable& v = table[vr];
+  if (v.type != type) {
+    const char* names[] = {"Real", "Integer", "Boolean", "String"};
+    refuse(std::string(function) + ": value reference " + std::to_string(vr) + " is '" + v.name +
+           "', a " + names[static_cast<int>(v.type)] + " variable, not " +
+           names[static_cast<int>(type)]);
+    return nullptr;
+  }
+  return &v;
+}
+
+bool Instance::readable(const Variable& v, const char* function) {
+  if (v.output == nullptr) return true;
+  try {
+    if (phase_ == kInitialization) ensureSimulation();
+  } catch (const std::exception& e) {
+    refuse(std::string(function) + ": '" + v.name + "' cannot be computed: " + e.what());
+    return false;
+  }
+  if (!simulation_) {
+    refuse(std::string(function) + ": '" + v.name + "' is not available: no simulation");
+    return false;
+  }
+  return true;
+}
+
+fmi2Status Instance::getReal(const fmi2ValueReference vr[], size_t n, fmi2Real value[]) {
+  if (!allowed("fmi2GetReal", kReadable)) return fmi2Error;
+  if (n > 0 && (vr == nullptr || value == nullptr)) return refuse("fmi2GetReal: NULL argument");
+  for (size_t i = 0; i < n; ++i) {
+    const Variable* v = lookup(vr[i], VariableType::kReal, "fmi2GetReal");
+    if (v == nullptr || !readable(*v, "fmi2GetReal")) return fmi2Error;
+    if (v->output) {
+      const OutputView view{*simulation_, simulation_->outputs(), simulation_->control()};
+      value[i] = v->output(view, v->index);
+    } else {
+      value[i] = v->real(values_, v->index);
+    }
+  }
+  return fmi2OK;
+}
+
+fmi2Status Instance::getInteger(const fmi2ValueReference vr[], size_t n, fmi2Integer value[]) {
+  if (!allowed("fmi2GetInteger", kReadable)) return fmi2Error;
+  if (n > 0 && (vr == nullptr || value == nullptr)) return refuse("fmi2GetInteger: NULL argument");
+  for (size_t i = 0; i < n; ++i) {
+    const Variable* v = lookup(vr[i], VariableType::kInteger, "fmi2GetInteger");
+    if (v == nullptr || !readable(*v, "fmi2GetInteger")) return fmi2Error;
+    const OutputView view{*simulation_, simulation_->outputs(), simulation_->control()};
+    value[i] = static_cast<fmi2Integer>(v->output(view, v->index));
+  }
+  return fmi2OK;
+}
+
+fmi2Status Instance::getBoolean(const fmi2ValueReference vr[], size_t n, fmi2Boolean value[]) {
+  if (!allowed("fmi2GetBoolean", kReadable)) return fmi2Error;
+  if (n > 0 && (vr == nullptr || value == nullptr)) return refuse("fmi2GetBoolean: NULL argument");
+  for (size_t i = 0; i < n; ++i) {
+    const Variable* v = lookup(vr[i], VariableType::kBoolean, "fmi2GetBoolean");
+    if (v == nullptr || !readable(*v, "fmi2GetBoolean")) return fmi2Error;
+    if (v->output) {
+      const OutputView view{*simulation_, simulation_->outputs(), simulation_->control()};
+      value[i] = v->output(view, v->index) != 0.0 ? fmi2True : fmi2False;
+    } else {
+      value[i] = v->boolean(values_, v->index) ? fmi2True : fmi2False;
+    }
+  }
+  return fmi2OK;
+}
+
+fmi2Status Instance::getString(const fmi2ValueReference vr[], size_t n, fmi2String value[]) {
+  if (!allowed("fmi2GetString", kReadable)) return fmi2Error;
+  if (n > 0 && (vr == nullptr || value == nullptr)) return refuse("fmi2GetString: NULL argument");
+  if (n > 1)
+    return refuse("fmi2GetString: this FMU has one String variable; asked for " +
+                  std::to_string(n) + " values at once");
+  for (size_t i = 0; i < n; ++i) {
+    const Variable* v = lookup(vr[i], VariableType::kString, "fmi2GetString");
+    if (v == nullptr) return fmi2Error;
+    string_buffer_ = v->string(values_);  // valid until the next call, as FMI allows
+    value[i] = string_buffer_.c_str();
+  }
+  return fmi2OK;
+}
+
+fmi2Status Instance::checkSettable(const Variable& v, const char* function) const {
+  if (!v.settable())
+    return refuse(std::string(function) + ": '" + v.name + "' is " +
+                  (v.causality == Causality::kOutput ? "an output" : "a calculated parameter") +
+                  " and cannot be set");
+  const bool fixed = v.causality == Causality::kParameter && v.variability == Variability::kFixed;
+  const unsigned phases =
+      fixed ? (kInstantiated | kInitialization) : (kInstantiated | kInitialization | kStepComplete);
+  if (!(phase_ & phases))
+    return refuse(std::string(function) + ": '" + v.name + "' is " +
+                  (fixed ? "a fixed parameter: it can only be set before "
+                           "fmi2ExitInitializationMode"
+                         : "not settable in this state (only before or between steps)"));
+  return fmi2OK;
+}
+
+void Instance::applyToSimulation(const Variable& v) {
+  if (phase_ != kStepComplete || !simulation_) return;  // before: ensureSimulation applies all
+  if (v.causality == Causality::kInput)
+    simulation_->setInputs(values_.inputs);
+  else
+    simulation_->setControllerParameters(values_.settings.control);
+}
+
+fmi2Status Instance::setReal(const fmi2ValueReference vr[], size_t n, const fmi2Real value[]) {
+  if (!allowed("fmi2SetReal", kInstantiated | kInitialization | kStepComplete)) return fmi2Error;
+  if (n > 0 && (vr == nullptr || value == nullptr)) return refuse("fmi2SetReal: NULL argument");
+  // All values are checked before any is applied: a refused call changes nothing.
+  for (size_t i = 0; i < n; ++i) {
+    const Variable* v = lookup(vr[i], VariableType::kReal, "fmi2SetReal");
+    if (v == nullptr || checkSettable(*v, "fmi2SetReal") != fmi2OK) return fmi2Error;
+    const double x = value[i];
+    if (!std::isfinite(x))
+      return refuse("fmi2SetReal: '" + v->name + "' = " + number(x) + " is not a finite number");
+    const bool below = v->min_exclusive ? !(x > v->min) : !(x >= v->min);
+    if (below || x > v->max)
+      return refuse("fmi2SetReal: '" + v->name + "' = " + number(x) + " is out of its range " +
+                    rangeText(*v));
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const Variable& v = variables()[vr[i]];
+    v.real(values_, v.index) = value[i];
+    assigned_[vr[i]] = true;
+    applyToSimulation(v);
+  }
+  return fmi2OK;
+}
+
+fmi2Status Instance::setInteger(const fmi2ValueReference vr[], size_t n, const fmi2Integer[]) {
+  if (!allowed("fmi2SetInteger", kInstantiated | kInitialization | kStepComplete)) return fmi2Error;
+  for (size_t i = 0; i < n; ++i) {
+    const Variable* v = lookup(vr[i], VariableType::kInteger, "fmi2SetInteger");
+    if (v == nullptr) return fmi2Error;
+    return checkSettable(*v, "fmi2SetInteger");  // the only Integer is an output
+  }
+  return fmi2OK;
+}
+
+fmi2Status Instance::setBoolean(const fmi2ValueReference vr[], size_t n,
+                                const fmi2Boolean value[]) {
+  if (!allowed("fmi2SetBoolean", kInstantiated | kInitialization | kStepComplete)) return fmi2Error;
+  if (n > 0 && (vr == nullptr || value == nullptr)) return refuse("fmi2SetBoolean: NULL argument");
+  for (size_t i = 0; i < n; ++i) {
+    const Variable* v = lookup(vr[i], VariableType::kBoolean, "fmi2SetBoolean");
+    if (v == nullptr || checkSettable(*v, "fmi2SetBoolean") != fmi2OK) return fmi2Error;
+    if (value[i] != fmi2True && value[i] != fmi2False)
+      return refuse("fmi2SetBoolean: '" + v->name + "' = " + std::to_string(value[i]) +
+                    " is neither fmi2True (1) nor fmi2False (0)");
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const Variable& v = variables()[vr[i]];
+    v.boolean(values_, v.index) = value[i] == fmi2True;
+    assigned_[vr[i]] = true;
+    applyToSimulation(v);
+  }
+  return fmi2OK;
+}
+
+fmi2Status Instance::setString(const fmi2ValueReference vr[], size_t n, const fmi2String value[]) {
+  if (!allowed("fmi2SetString", kInstantiated | kInitialization | kStepComplete)) return fmi2Error;
+  if (n > 0 && (vr == nullptr || value == nullptr)) return refuse("fmi2SetString: NULL argument");
+  for (size_t i = 0; i < n; ++i) {
+    const Variable* v = lookup(vr[i], VariableType::kString, "fmi2SetString");
+    if (v == nullptr || checkSettable(*v, "fmi2SetString") != fmi2OK) return fmi2Error;
+    if (value[i] == nullptr) return refuse("fmi2SetString: '" + v->name + "' = NULL");
+    const std::string path = value[i];
+    if (!path.empty() && !std::ifstream(path).good())
+      return refuse("fmi2SetString: '" + v->name + "' = '" + path +
+                    "': no such file, or not readable");
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const Variable& v = variables()[vr[i]];
+    v.string(values_) = value[i];
+    assigned_[vr[i]] = true;
+  }
+  return fmi2OK;
+}
+
+// The FMU state: the instance's own fields, every settable variable by its FMI name (so a
+// state names what it holds), then the simulation's memory.
+std::vector<std::uint8_t> Instance::saveState() const {
+  SnapshotWriter a;
+  a("fmu.interface", interfaceGuid());
+  a("fmu.phase", static_cast<long long>(phase_));
+  a("fmu.start_time", start_time_);
+  a("fmu.stop_time_defined", stop_time_defined_);
+  a("fmu.stop_time", stop_time_);
+  a("fmu.last_successful_time", last_successful_time_);
+  a("fmu.terminated", terminated_);
+  FmuValues values = values_;  // the accessors take a mutable reference
+  const std::vector<Variable>& table = variables();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const Variable& v = table[i];
+    if (!v.settable()) continue;
+    if (v.real) a(v.name.c_str(), v.real(values, v.index));
+    if (v.boolean) a(v.name.c_str(), v.boolean(values, v.index));
+    if (v.string) a(v.name.c_str(), v.string(values));
+    a((v.name + "/assigned").c_str(), static_cast<bool>(assigned_[i]));
+  }
+  const bool running = (phase_ & (kStepComplete | kStepFailed | kTerminated)) && simulation_;
+  a("fmu.running", running);
+  if (running) simulation_->save(a);
+  return a.bytes();
+}
+
+void Instance::restoreState(const std::uint8_t* bytes, size_t size) {
+  SnapshotReader a(bytes, size);
+  std::string interface;
+  a("fmu.interface", interface);
+  if (interface != interfaceGuid())
+    throw SnapshotError("the state is of another FMU interface (" + interface + ", this is " +
+                        interfaceGuid() + ")");
+  long long phase = 0;
+  a("fmu.phase", phase);
+  a("fmu.start_time", start_time_);
+  a("fmu.stop_time_defined", stop_time_defined_);
+  a("fmu.stop_time", stop_time_);
+  a("fmu.last_successful_time", last_successful_time_);
+  a("fmu.terminated", terminated_);
+  const std::vector<Variable>& table = variables();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const Variable& v = table[i];
+    if (!v.settable()) continue;
+    if (v.real) a(v.name.c_str(), v.real(values_, v.index));
+    if (v.boolean) a(v.name.c_str(), v.boolean(values_, v.index));
+    if (v.string) a(v.name.c_str(), v.string(values_));
+    bool assigned = false;
+    a((v.name + "/assigned").c_str(), assigned);
+    assigned_[i] = assigned;
+  }
+  bool running = false;
+  a("fmu.running", running);
+  phase_ = static_cast<unsigned>(phase);
+  ensureSimulation();
+  if (running) {
+    simulation_->restore(a);
+  } else {
+    simulation_->reset();
+    simulation_->setControllerParameters(values_.settings.control);
+    simulation_->setInputs(values_.inputs);
+  }
+  a.expectEnd();
+}
+
+fmi2Status Instance::getState(fmi2FMUstate* state) {
+  if (!allowed("fmi2GetFMUstate", kAnyLive & ~kError)) return fmi2Error;
+  if (state == nullptr) return refuse("fmi2GetFMUstate: FMUstate is NULL");
+  StateBlob* blob = static_cast<StateBlob*>(*state);
+  if (blob == nullptr) blob = new StateBlob;  // else overwrite the one the master passes back
+  blob->bytes = saveState();
+  *state = blob;
+  log(fmi2OK, LogCategory::kEvents, "FMU state saved at t = " + number(time()));
+  return fmi2OK;
+}
+
+fmi2Status Instance::setState(fmi2FMUstate state) {
+  if (!allowed("fmi2SetFMUstate", kAnyLive)) return fmi2Error;
+  if (state == nullptr) return refuse("fmi2SetFMUstate: FMUstate is NULL");
+  const StateBlob& blob = *static_cast<StateBlob*>(state);
+  // A state that turns out unreadable half-way must not leave this instance half-restored.
+  const std::vector<std::uint8_t> backup = saveState();
+  try {
+    restoreState(blob.bytes.data(), blob.bytes.size());
+  } catch (const std::exception& e) {
+    restoreState(backup.data(), backup.size());
+    return refuse(std::string("fmi2SetFMUstate: ") + e.what());
+  }
+  log(fmi2OK, LogCategory::kEvents, "FMU state restored at t = " + number(time()));
+  return fmi2OK;
+}
+
+fmi2Status Instance::freeState(fmi2FMUstate* state) {
+  if (!allowed("fmi2FreeFMUstate", kAnyLive)) return fmi2Error;
+  if (state == nullptr) return refuse("fmi2FreeFMUstate: FMUstate is NULL");
+  delete static_cast<StateBlob*>(*state);
+  *state = nullptr;
+  return fmi2OK;
+}
+
+fmi2Status Instance::serializedStateSize(fmi2FMUstate state, size_t* size) {
+  if (!allowed("fmi2SerializedFMUstateSize", kAnyLive)) return fmi2Error;
+  if (state == nullptr || size == nullptr)
+    return refuse("fmi2SerializedFMUstateSize: NULL argument");
+  *size = static_cast<StateBlob*>(state)->bytes.size();
+  return fmi2OK;
+}
+
+fmi2Status Instance::serializeState(fmi2FMUstate state, fmi2Byte bytes[], size_t size) {
+  if (!allowed("fmi2SerializeFMUstate", kAnyLive)) return fmi2Error;
+  if (state == nullptr || bytes == nullptr) return refuse("fmi2SerializeFMUstate: NULL argument");
+  const StateBlob& blob = *static_cast<StateBlob*>(state);
+  if (size < blob.bytes.size())
+    return refuse("fmi2SerializeFMUstate: size = " + std::to_string(size) + ", the state needs " +
+                  std::to_string(blob.bytes.size()) + " bytes");
+  for (size_t i = 0; i < blob.bytes.size(); ++i) bytes[i] = static_cast<fmi2Byte>(blob.bytes[i]);
+  return fmi2OK;
+}
+
+fmi2Status Instance::deserializeState(const fmi2Byte bytes[], size_t size, fmi2FMUstate* state) {
+  if (!allowed("fmi2DeSerializeFMUstate", kAnyLive)) return fmi2Error;
+  if (bytes == nullptr || state == nullptr) return refuse("fmi2DeSerializeFMUstate: NULL argument");
+  std::vector<std::uint8_t> copy(size);
+  for (size_t i = 0; i < size; ++i) copy[i] = static_cast<std::uint8_t>(bytes[i]);
+  try {
+    SnapshotReader header(copy.data(), copy.size());  // magic and version, checked now
+    std::string interface;
+    header("fmu.interface", interface);
+    if (interface != interfaceGuid())
+      throw SnapshotError("the state is of another FMU interface (" + interface + ")");
+  } catch (const std::exception& e) {
+    return refuse(std::string("fmi2DeSerializeFMUstate: ") + e.what());
+  }
+  StateBlob* blob = static_cast<StateBlob*>(*state);
+  if (blob == nullptr) blob = new StateBlob;
+  blob->bytes = std::move(copy);
+  *state = blob;
+  return fmi2OK;
+}
+
+fmi2Status Instance::doStep(double communication_point, double step_size) {
+  if (!allowed("fmi2DoStep", kStepComplete)) return fmi2Error;
+  const double now = time();
+  if (!std::isfinite(communication_point) || !std::isfinite(step_size) || !(step_size > 0.0))
+    return refuse("fmi2DoStep: currentCommunicationPoint = " + number(communication_point) +
+                  ", communicationStepSize = " + number(step_size) +
+                  ": the step size must be a finite number > 0");
+  if (std::fabs(communication_point - now) > 1e-9 * std::max(1.0, std::fabs(now)))
+    return refuse("fmi2DoStep: currentCommunicationPoint = " + number(communication_point) +
+                  ", but the FMU is at t = " + number(now));
+  const double end = communication_point + step_size;
+  if (stop_time_defined_ && end > stop_time_ + 1e-9 * std::max(1.0, std::fabs(stop_time_)))
+    return refuse("fmi2DoStep: the step ends at t = " + number(end) +
+                  ", after stopTime = " + number(stop_time_));
+  const IntegrationStatus status = simulation_->advanceTo(end - start_time_);
+  last_successful_time_ = time();
+  if (!status.ok) {
+    phase_ = kStepFailed;
+    terminated_ = true;
+    log(fmi2Discard, LogCategory::kWarning,
+        "fmi2DoStep: the integration failed at t = " + number(time()) + " (" + status.message +
+            "); the step is discarded and the FMU cannot continue: the results up to t = " +
+            number(time()) + " stand");
+    return fmi2Discard;
+  }
+  return fmi2OK;
+}
+
+fmi2Status Instance::getStatus(fmi2StatusKind kind, fmi2Status* value) {
+  if (!allowed("fmi2GetStatus", kStepComplete | kStepFailed | kTerminated)) return fmi2Error;
+  if (value == nullptr) return refuse("fmi2GetStatus: value is NULL");
+  if (kind != fmi2DoStepStatus)
+    return refuse("fmi2GetStatus: status kind " + std::to_string(kind) +
+                  " is not provided (only fmi2DoStepStatus)");
+  *value = phase_ == kStepFailed ? fmi2Discard : fmi2OK;
+  return fmi2OK;
+}
+
+fmi2Status Instance::getRealStatus(fmi2StatusKind kind, fmi2Real* value) {
+  if (!allowed("fmi2GetRealStatus", kStepComplete | kStepFailed | kTerminated)) return fmi2Error;
+  if (value == nullptr) return refuse("fmi2GetRealStatus: value is NULL");
+  if (kind != fmi2LastSuccessfulTime)
+    return refuse("fmi2GetRealStatus: status kind " + std::to_string(kind) +
+                  " is not provided (only fmi2LastSuccessfulTime)");
+  *value = last_successful_time_;
+  return fmi2OK;
+}
+
+fmi2Status Instance::getBooleanStatus(fmi2StatusKind kind, fmi2Boolean* value) {
+  if (!allowed("fmi2GetBooleanStatus", kStepComplete | kStepFailed | kTerminated)) return fmi2Error;
+  if (value == nullptr) return refuse("fmi2GetBooleanStatus: value is NULL");
+  if (kind != fmi2Terminated)
+    return refuse("fmi2GetBooleanStatus: status kind " + std::to_string(kind) +
+                  " is not provided (only fmi2Terminated)");
+  *value = terminated_ ? fmi2True : fmi2False;
+  return fmi2OK;
+}
+
+fmi2Status Instance::unsupported(const char* function, const char* why) {
+  return refuse(std::string(function) + " is not supported: " + why);
+}
+
+}  // namespace vh::fmu

@@ -1,0 +1,601 @@
+#include "fmu/variable_table.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+
+namespace vh::fmu {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr const char* kAxes[3] = {"x", "y", "z"};
+
+using RealRef = double& (*)(FmuValues&, int);
+using Getter = double (*)(const OutputView&, int);
+
+struct Builder {
+  std::vector<Variable> table;
+
+  // A Real parameter, with its allowed range [min, max] (or (min, max] if min_exclusive).
+  void parameter(const std::string& name, Variability variability, const char* unit, double min,
+                 bool min_exclusive, double max, RealRef ref, const std::string& description) {
+    Variable v;
+    v.name = name;
+    v.causality = Causality::kParameter;
+    v.variability = variability;
+    v.unit = unit;
+    v.min = min;
+    v.min_exclusive = min_exclusive;
+    v.max = max;
+    v.real = ref;
+    v.description = description;
+    table.push_back(v);
+  }
+  void gain(const std::string& name, const char* unit, RealRef ref, const std::string& what) {
+    parameter(name, Variability::kTunable, unit, 0.0, false, kInf, ref, what);
+  }
+  void weight(const std::string& name, RealRef ref, const std::string& what) {
+    parameter(name, Variability::kTunable, "1", 0.0, true, kInf, ref, what);
+  }
+  void calculated(const std::string& name, const char* unit, Getter get, int index,
+                  const std::string& description) {
+    Variable v;
+    v.name = name;
+    v.causality = Causality::kCalculatedParameter;
+    v.variability = Variability::kFixed;
+    v.unit = unit;
+    v.output = get;
+    v.index = index;
+    v.description = description;
+    table.push_back(v);
+  }
+  void input(const std::string& name, RealRef ref, int index, const std::string& description) {
+    Variable v;
+    v.name = name;
+    v.causality = Causality::kInput;
+    v.variability = Variability::kContinuous;
+    v.unit = "m";
+    v.real = ref;
+    v.index = index;
+    v.description = description;
+    table.push_back(v);
+  }
+  void output(const std::string& name, VariableType type, const char* unit, Feedthrough feedthrough,
+              Getter get, int index, const std::string& description) {
+    Variable v;
+    v.name = name;
+    v.type = type;
+    v.causality = Causality::kOutput;
+    v.variability = type == VariableType::kReal ? Variability::kContinuous : Variability::kDiscrete;
+    v.unit = type == VariableType::kReal ? unit : "";
+    v.feedthrough = feedthrough;
+    v.output = get;
+    v.index = index;
+    v.description = description;
+    table.push_back(v);
+  }
+  void real(const std::string& name, const char* unit, Feedthrough feedthrough, Getter get,
+            const std::string& description, int index = 0) {
+    output(name, VariableType::kReal, unit, feedthrough, get, index, description);
+  }
+  // name.x, name.y, name.z (or the given suffixes) of a 3-vector.
+  void vector3(const std::string& name, const char* unit, Feedthrough feedthrough, Getter get,
+               const std::string& description, const char* const* suffixes = kAxes) {
+    for (int i = 0; i < 3; ++i)
+      real(name + "." + suffixes[i], unit, feedthrough, get, description + " (" + suffixes[i] + ")",
+           i);
+  }
+};
+
+std::vector<Variable> buildTable() {
+  Builder b;
+  using F = FmuValues;
+  // Parameters. Tunable ones apply from the next control instant on.
+  b.gain(
+      "com.kp", "N/m", [](F& f, int) -> double& { return f.settings.control.com_kp; },
+      "CoM task stiffness (high priority)");
+  b.gain(
+      "com.kd", "N.s/m", [](F& f, int) -> double& { return f.settings.control.com_kd; },
+      "CoM task damping");
+  b.gain(
+      "hand.kp", "N/m", [](F& f, int) -> double& { return f.settings.control.hand_kp; },
+      "Hand task translational stiffness (low priority; ICRA 2011: 400)");
+  b.gain(
+      "hand.kd", "N.s/m", [](F& f, int) -> double& { return f.settings.control.hand_kd; },
+      "Hand task translational damping (ICRA 2011: 40)");
+  b.gain(
+      "hand.kp_rot", "N.m/rad", [](F& f, int) -> double& { return f.settings.control.hand_kp_rot; },
+      "Hand task rotational stiffness (ICRA 2011: 2)");
+  b.gain(
+      "hand.kd_rot", "N.m.s/rad",
+      [](F& f, int) -> double& { return f.settings.control.hand_kd_rot; },
+      "Hand task rotational damping (ICRA 2011: 0.1)");
+  b.gain(
+      "waist.kp", "N.m/rad", [](F& f, int) -> double& { return f.settings.control.waist_kp; },
+      "Waist (pelvis orientation) task stiffness");
+  b.gain(
+      "waist.kd", "N.m.s/rad", [](F& f, int) -> double& { return f.settings.control.waist_kd; },
+      "Waist task damping");
+  b.weight(
+      "weight.com", [](F& f, int) -> double& { return f.settings.control.weight_com; },
+      "QP weight of the CoM task (ICRA 2011: 1e4)");
+  b.weight(
+      "weight.hand", [](F& f, int) -> double& { return f.settings.control.weight_hand; },
+      "QP weight of each hand task (ICRA 2011: 2000)");
+  b.weight(
+      "weight.waist", [](F& f, int) -> double& { return f.settings.control.weight_waist; },
+      "QP weight of the waist task (ICRA 2011: 1000)");
+  b.weight(
+      "weight.contact", [](F& f, int) -> double& { return f.settings.control.weight_contact; },
+      "QP weight of the contact forces (ICRA 2011: 1)");
+  b.weight(
+      "weight.gravity", [](F& f, int) -> double& { return f.settings.control.weight_gravity; },
+      "QP weight of the root's gravity term (ICRA 2011: 1e5)");
+  b.parameter(
+      "domain.radius", Variability::kTunable, "m", 0.0, true, kInf,
+      [](F& f, int) -> double& { return f.settings.control.domain_radius; },
+      "Radius of the CoM's admissible sphere around its target (motion constraint)");
+  b.parameter(
+      "contact.margin", Variability::kTunable, "N", 0.0, false, kInf,
+      [](F& f, int) -> double& { return f.settings.control.contact_margin; },
+      "Least normal component of each friction-cone face in the QP");
+  b.parameter(
+      "contact.mu", Variability::kFixed, "1", 0.0, true, kInf,
+      [](F& f, int) -> double& { return f.settings.plant.contact.friction; },
+      "Foot-ground friction coefficient (plant and QP; ICRA 2011: 1.0)");
+  b.parameter(
+      "contact.stiffness", Variability::kFixed, "N/m1.5", 0.0, true, kInf,
+      [](F& f, int) -> double& { return f.settings.plant.contact.stiffness; },
+      "Hunt-Crossley contact stiffness k in f = k d^1.5 (1 + 1.5 c d')");
+  b.parameter(
+      "contact.damping", Variability::kFixed, "s/m", 0.0, false, kInf,
+      [](F& f, int) -> double& { return f.settings.plant.contact.damping; },
+      "Hunt-Crossley contact damping c");
+  b.parameter(
+      "control.period", Variability::kFixed, "s", 0.0, true, 1.0,
+      [](F& f, int) -> double& { return f.settings.control.period; },
+      "Control period: torques are held between control instants (ROBIO 2011: 0.01)");
+  b.parameter(
+      "posture.frequency", Variability::kFixed, "rad/s", 0.0, false, kInf,
+      [](F& f, int) -> double& { return f.settings.control.posture_frequency; },
+      "Natural frequency of the weak joint posture task");
+  b.parameter(
+      "solver.rtol", Variability::kFixed, "1", 0.0, true, 1.0,
+      [](F& f, int) -> double& { return f.settings.rtol; },
+      "CVODE relative tolerance (fmi2SetupExperiment's tolerance, if given, replaces it)");
+  b.parameter(
+      "solver.atol", Variability::kFixed, "1", 0.0, true, kInf,
+      [](F& f, int) -> double& { return f.settings.atol; },
+      "CVODE absolute tolerance of positions in m and rad (velocities: 100 times it)");
+  {
+    Variable urdf;
+    urdf.name = "model.urdf";
+    urdf.type = VariableType::kString;
+    urdf.causality = Causality::kParameter;
+    urdf.variability = Variability::kFixed;
+    urdf.string = [](F& f) -> std::string& { return f.urdf; };
+    urdf.description = "Path of the body's URDF; empty: the URDF in the FMU's resources";
+    b.table.push_back(urdf);
+  }
+
+  // Calculated parameters: the body and its standing pose.
+  b.calculated(
+      "model.mass", "kg", [](const OutputView& o, int) { return o.simulation.mass(); }, 0,
+      "Total mass of the body");
+  b.calculated(
+      "model.shoulder_height", "m",
+      [](const OutputView& o, int) { return o.simulation.shoulderHeight(); }, 0,
+      "Height of the left shoulder joint in the standing pose (the scenarios' target height)");
+  for (int i = 0; i < 3; ++i) {
+    b.calculated(
+        std::string("initial.com.") + kAxes[i], "m",
+        [](const OutputView& o, int k) { return o.simulation.initialTargets().com[k]; }, i,
+        "CoM in the standing pose at t = 0");
+  }
+  for (int i = 0; i < 3; ++i) {
+    b.calculated(
+        std::string("initial.lhand.") + kAxes[i], "m",
+        [](const OutputView& o, int k) { return o.simulation.initialTargets().lhand[k]; }, i,
+        "Left hand in the standing pose at t = 0");
+  }
+  for (int i = 0; i < 3; ++i) {
+    b.calculated(
+        std::string("initial.rhand.") + kAxes[i], "m",
+        [](const OutputView& o, int k) { return o.simulation.initialTargets().rhand[k]; }, i,
+        "Right hand in the standing pose at t = 0");
+  }
+
+  // Inputs: targets in the world frame, held over each communication step.
+  for (int i = 0; i < 3; ++i)
+    b.input(
+        std::string("target.com.") + kAxes[i],
+        [](F& f, int k) -> double& { return f.inputs.targets.com[k]; }, i,
+        "CoM target (high priority task), world frame");
+  for (int i = 0; i < 3; ++i)
+    b.input(
+        std::string("target.lhand.") + kAxes[i],
+        [](F& f, int k) -> double& { return f.inputs.targets.lhand[k]; }, i,
+        "Left hand target (low priority task), world frame");
+  for (int i = 0; i < 3; ++i)
+    b.input(
+        std::string("target.rhand.") + kAxes[i],
+        [](F& f, int k) -> double& { return f.inputs.targets.rhand[k]; }, i,
+        "Right hand target (low priority task), world frame");
+  {
+    Variable enabled;
+    enabled.name = "constraint.enabled";
+    enabled.type = VariableType::kBoolean;
+    enabled.causality = Causality::kInput;
+    enabled.variability = Variability::kDiscrete;
+    enabled.boolean = [](F& f, int) -> bool& { return f.inputs.constraint_enabled; };
+    enabled.description = "Energy-based motion constraint on the low-priority targets (eq. 13-17)";
+    b.table.push_back(enabled);
+  }
+
+  // Outputs. The plant's are at the current time; the controller's are those of the period
+  // that holds now (computed at its control instant).
+  using O = const OutputView&;
+  using FT = Feedthrough;
+  b.vector3(
+      "com", "m", FT::kNone, [](O o, int i) { return o.plant.com[i]; }, "Centre of mass");
+  constexpr const char* kVelocity[3] = {"vx", "vy", "vz"};
+  b.vector3(
+      "com", "m/s", FT::kNone, [](O o, int i) { return o.plant.com_velocity[i]; },
+      "Centre of mass velocity", kVelocity);
+  b.real(
+      "com.distance", "m", FT::kComTarget, [](O o, int) { return o.plant.com_distance; },
+      "Distance of the CoM from its target");
+  b.vector3(
+      "lhand", "m", FT::kNone, [](O o, int i) { return o.plant.lhand[i]; }, "Left hand position");
+  b.vector3(
+      "rhand", "m", FT::kNone, [](O o, int i) { return o.plant.rhand[i]; }, "Right hand position");
+  b.real(
+      "energy.kinetic", "J", FT::kNone, [](O o, int) { return o.plant.kinetic_energy; },
+      "Kinetic energy E = 1/2 v^T M v");
+  b.real(
+      "energy.U_com", "J", FT::kComTarget, [](O o, int) { return o.control.constraint.U_com; },
+      "CoM task potential at the control instant (eq. 13)");
+  b.real(
+      "energy.U_hands", "J", FT::kHandTargets, [](O o, int) { return o.control.constraint.U_low; },
+      "Low-priority potentials at the original targets, control instant (eq. 13)");
+  b.real(
+      "energy.U_hands_constrained", "J", FT::kAllInputs,
+      [](O o, int) { return o.control.constraint.U_low_constrained; },
+      "Low-priority potentials at the shrunk targets, control instant (eq. 17)");
+  b.real(
+      "energy.theta1", "J", FT::kComTarget, [](O o, int) { return o.control.constraint.theta1; },
+      "Theta1 = E + U_com at the control instant (eq. 14)");
+  b.real(
+      "energy.bound", "J", FT::kComTarget, [](O o, int) { return o.control.constraint.bound; },
+      "Bound U_com_max - Theta1 at the control instant (eq. 15)");
+  b.real(
+      "energy.balance_error", "J", FT::kNone, [](O o, int) { return o.plant.balance_error; },
+      "(E + V)(t) - (E + V)(0) - work of actuators, contacts and stops");
+  b.real(
+      "constraint.alpha", "1", FT::kAllInputs, [](O o, int) { return o.control.constraint.alpha; },
+      "Shrink factor of the low-priority targets (eq. 17)");
+  b.output(
+      "constraint.active", VariableType::kBoolean, "", FT::kAllInputs,
+      [](O o, int) { return o.control.constraint.active ? 1.0 : 0.0; }, 0,
+      "The motion constraint shrinks the targets (alpha < 1)");
+  b.vector3(
+      "target.lhand_constrained", "m", FT::kAllInputs,
+      [](O o, int i) { return o.control.lhand_constrained[i]; },
+      "Left hand target after the constraint");
+  b.vector3(
+      "target.rhand_constrained", "m", FT::kAllInputs,
+      [](O o, int i) { return o.control.rhand_constrained[i]; },
+      "Right hand target after the constraint");
+  b.real(
+      "force.lhand.norm", "N", FT::kAllInputs,
+      [](O o, int) { return o.control.lhand_wrench.head<3>().norm(); },
+      "Norm of the optimal left hand task force (QP)");
+  b.real(
+      "force.rhand.norm", "N", FT::kAllInputs,
+      [](O o, int) { return o.control.rhand_wrench.head<3>().norm(); },
+      "Norm of the optimal right hand task force (QP)");
+  b.real(
+      "force.com.norm", "N", FT::kAllInputs, [](O o, int) { return o.control.com_force.norm(); },
+      "Norm of the optimal CoM task force (QP)");
+  for (int j = 0; j < kInterfaceNv - 6; ++j)
+    b.real(
+        "tau[" + std::to_string(j + 1) + "]", "N.m", FT::kAllInputs,
+        [](O o, int k) { return o.control.tau[k]; },
+        "Joint torque " + std::to_string(j + 1) + " (held over the control period, eq. 5)", j);
+  for (int j = 0; j < kInterfaceNq; ++j) {
+    const char* unit = j < 3 ? "m" : (j < 7 ? "1" : "rad");
+    const std::string what = j < 3   ? "root position"
+                             : j < 7 ? "root orientation quaternion (x, y, z, w)"
+                                     : "joint angle " + std::to_string(j - 6);
+    b.real(
+        "q[" + std::to_string(j + 1) + "]", unit, FT::kNone,
+        [](O o, int k) { return o.plant.q[k]; }, "Configuration: " + what, j);
+  }
+  for (int j = 0; j < kInterfaceNv; ++j) {
+    const char* unit = j < 3 ? "m/s" : "rad/s";
+    const std::string what = j < 3   ? "root linear velocity, root frame"
+                             : j < 6 ? "root angular velocity, root frame"
+                                     : "joint velocity " + std::to_string(j - 5);
+    b.real(
+        "v[" + std::to_string(j + 1) + "]", unit, FT::kNone,
+        [](O o, int k) { return o.plant.v[k]; }, "Velocity: " + what, j);
+  }
+  for (int j = 0; j < kContactCount; ++j)
+    b.real(
+        "contact.fn[" + std::to_string(j + 1) + "]", "N", FT::kNone,
+        [](O o, int k) { return o.plant.normal_force[k]; },
+        "Normal force at sole corner " + std::to_string(j + 1) + " (1-4 left, 5-8 right)", j);
+  b.real(
+      "contact.slip_max", "m", FT::kNone, [](O o, int) { return o.plant.slip_max; },
+      "Largest tangential travel of a contact point since its touchdown");
+  b.output(
+      "status.fallen", VariableType::kBoolean, "", FT::kNone,
+      [](O o, int) { return o.plant.fallen ? 1.0 : 0.0; }, 0,
+      "The VH has fallen (pelvis too low, or a foot off with the CoM outside the support)");
+  b.output(
+      "status.com_in_domain", VariableType::kBoolean, "", FT::kComTarget,
+      [](O o, int) { return o.plant.com_in_domain ? 1.0 : 0.0; }, 0,
+      "The CoM is inside its admissible sphere");
+  b.output(
+      "qp.status", VariableType::kInteger, "", FT::kAllInputs,
+      [](O o, int) { return static_cast<double>(o.control.qp.status); }, 0,
+      "QP of the control instant: 0 solved, 1 inaccurate, 2 failed (fallback)");
+  return b.table;
+}
+
+const char* causalityName(Causality c) {
+  switch (c) {
+    case Causality::kParameter:
+      return "parameter";
+    case Causality::kCalculatedParameter:
+      return "calculatedParameter";
+    case Causality::kInput:
+      return "input";
+    case Causality::kOutput:
+      return "output";
+  }
+  return "";
+}
+
+const char* variabilityName(Variability v) {
+  switch (v) {
+    case Variability::kFixed:
+      return "fixed";
+    case Variability::kTunable:
+      return "tunable";
+    case Variability::kDiscrete:
+      return "discrete";
+    case Variability::kContinuous:
+      return "continuous";
+  }
+  return "";
+}
+
+const char* typeName(VariableType t) {
+  switch (t) {
+    case VariableType::kReal:
+      return "Real";
+    case VariableType::kInteger:
+      return "Integer";
+    case VariableType::kBoolean:
+      return "Boolean";
+    case VariableType::kString:
+      return "String";
+  }
+  return "";
+}
+
+std::string xmlEscaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+// Shortest decimal that reads back to the same double.
+std::string number(double value) {
+  char buffer[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  return buffer;
+}
+
+bool isInputOf(const Variable& v, Feedthrough feedthrough) {
+  if (v.causality != Causality::kInput) return false;
+  switch (feedthrough) {
+    case Feedthrough::kNone:
+      return false;
+    case Feedthrough::kComTarget:
+      return v.name.rfind("target.com.", 0) == 0;
+    case Feedthrough::kHandTargets:
+      return v.name.rfind("target.lhand.", 0) == 0 || v.name.rfind("target.rhand.", 0) == 0;
+    case Feedthrough::kAllInputs:
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+const std::vector<Variable>& variables() {
+  static const std::vector<Variable> table = buildTable();  // immutable once built
+  return table;
+}
+
+FmuValues defaultValues(const std::string& resource_urdf, const CoSimulation& simulation) {
+  FmuValues values;
+  values.settings = CoSimulationSettings();
+  values.settings.urdf_path = resource_urdf;
+  values.settings.control.friction = values.settings.plant.contact.friction;
+  values.urdf.clear();
+  values.inputs.targets = simulation.initialTargets();
+  values.inputs.constraint_enabled = values.settings.control.constraint_enabled;
+  return values;
+}
+
+std::string interfaceGuid() {
+  // FNV-1a, 64 bits, twice with different offsets: 128 bits shown as a GUID.
+  std::uint64_t h1 = 14695981039346656037ull, h2 = 1099511628211ull * 31;
+  const auto mix = [&](const std::string& text) {
+    for (unsigned char c : text) {
+      h1 = (h1 ^ c) * 1099511628211ull;
+      h2 = (h2 ^ c) * 1099511628211ull + 0x9e3779b97f4a7c15ull;
+    }
+  };
+  for (const Variable& v : variables()) {
+    mix(v.name);
+    mix(typeName(v.type));
+    mix(causalityName(v.causality));
+    mix(variabilityName(v.variability));
+  }
+  char buffer[40];
+  std::snprintf(buffer, sizeof(buffer), "{%08x-%04x-%04x-%04x-%012llx}",
+                static_cast<unsigned>(h1 >> 32), static_cast<unsigned>((h1 >> 16) & 0xffff),
+                static_cast<unsigned>(h1 & 0xffff), static_cast<unsigned>(h2 >> 48),
+                static_cast<unsigned long long>(h2 & 0xffffffffffffull));
+  return buffer;
+}
+
+std::string modelDescriptionXml(const FmuValues& start) {
+  FmuValues values = start;  // the accessors take a mutable reference
+  const std::vector<Variable>& table = variables();
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+    << "<!-- Generated from fmu/variable_table.cpp by modelDescription/write_model_description;"
+       " do not edit. -->\n"
+    << "<fmiModelDescription\n"
+    << "  fmiVersion=\"2.0\"\n"
+    << "  modelName=\"VirtualHuman\"\n"
+    << "  guid=\"" << interfaceGuid() << "\"\n"
+    << "  description=\"A 70 kg virtual human (6 root + 39 joint DoF) on flat ground that keeps its"
+       " balance while it reaches with its hands: energy-based two-level prioritized control"
+       " (Liu et al., ROBIO 2011), CVODE integration\"\n"
+    << "  version=\"" << VH_VERSION << "\"\n"
+    << "  generationTool=\"VirtualHuman " << VH_VERSION << " (fmu/variable_table.cpp)\"\n"
+    << "  variableNamingConvention=\"structured\"\n"
+    << "  numberOfEventIndicators=\"0\">\n"
+    << "  <CoSimulation\n"
+    << "    modelIdentifier=\"VirtualHuman\"\n"
+    << "    needsExecutionTool=\"false\"\n"
+    << "    canHandleVariableCommunicationStepSize=\"true\"\n"
+    << "    canInterpolateInputs=\"false\"\n"
+    << "    maxOutputDerivativeOrder=\"0\"\n"
+    << "    canRunAsynchronuously=\"false\"\n"
+    << "    canBeInstantiatedOnlyOncePerProcess=\"false\"\n"
+    << "    canNotUseMemoryManagementFunctions=\"true\"\n"
+    << "    canGetAndSetFMUstate=\"true\"\n"
+    << "    canSerializeFMUstate=\"true\"\n"
+    << "    providesDirectionalDerivative=\"false\"/>\n";
+  x << "  <UnitDefinitions>\n";
+  struct UnitRow {
+    const char* name;
+    const char* base;
+  };
+  const UnitRow units[] = {
+      {"1", ""},
+      {"J", "kg=\"1\" m=\"2\" s=\"-2\""},
+      {"N", "kg=\"1\" m=\"1\" s=\"-2\""},
+      {"N.m", "kg=\"1\" m=\"2\" s=\"-2\""},
+      {"N.m.s/rad", "kg=\"1\" m=\"2\" s=\"-1\" rad=\"-1\""},
+      {"N.m/rad", "kg=\"1\" m=\"2\" s=\"-2\" rad=\"-1\""},
+      {"N.s/m", "kg=\"1\" s=\"-1\""},
+      {"N/m", "kg=\"1\" s=\"-2\""},
+      {"N/m1.5", ""},  // kg m^-0.5 s^-2: BaseUnit exponents are integers, so none is given
+      {"kg", "kg=\"1\""},
+      {"m", "m=\"1\""},
+      {"m/s", "m=\"1\" s=\"-1\""},
+      {"rad", "rad=\"1\""},
+      {"rad/s", "s=\"-1\" rad=\"1\""},
+      {"s", "s=\"1\""},
+      {"s/m", "m=\"-1\" s=\"1\""},
+  };
+  for (const UnitRow& u : units) {
+    if (u.base[0] == '\0')
+      x << "    <Unit name=\"" << u.name << "\"/>\n";
+    else
+      x << "    <Unit name=\"" << u.name << "\"><BaseUnit " << u.base << "/></Unit>\n";
+  }
+  x << "  </UnitDefinitions>\n";
+  x << "  <LogCategories>\n"
+    << "    <Category name=\"logStatusError\" description=\"Errors: refused calls and values,"
+       " failed initialization\"/>\n"
+    << "    <Category name=\"logStatusWarning\" description=\"Warnings: a step discarded"
+       " (integration failed), a QP fallback\"/>\n"
+    << "    <Category name=\"logEvents\" description=\"Lifecycle: instantiation, initialization,"
+       " reset, FMU states\"/>\n"
+    << "    <Category name=\"logAll\" description=\"Every call\"/>\n"
+    << "  </LogCategories>\n";
+  x << "  <DefaultExperiment startTime=\"0\" stopTime=\"10\" stepSize=\"0.01\"/>\n";
+  x << "  <ModelVariables>\n";
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const Variable& v = table[i];
+    x << "    <!-- " << i + 1 << " -->\n";
+    x << "    <ScalarVariable name=\"" << xmlEscaped(v.name) << "\" valueReference=\"" << i
+      << "\" description=\"" << xmlEscaped(v.description) << "\" causality=\""
+      << causalityName(v.causality) << "\" variability=\"" << variabilityName(v.variability)
+      << "\"";
+    if (v.causality == Causality::kParameter) x << " initial=\"exact\"";
+    if (v.causality == Causality::kCalculatedParameter || v.causality == Causality::kOutput)
+      x << " initial=\"calculated\"";
+    x << ">\n      <" << typeName(v.type);
+    if (v.type == VariableType::kReal && v.unit[0] != '\0') x << " unit=\"" << v.unit << "\"";
+    if (v.causality == Causality::kParameter && v.type == VariableType::kReal) {
+      if (v.min > -1e300) x << " min=\"" << number(v.min) << "\"";
+      if (v.max < kInf) x << " max=\"" << number(v.max) << "\"";
+    }
+    if (v.settable()) {
+      x << " start=\"";
+      if (v.real) x << number(v.real(values, v.index));
+      if (v.boolean) x << (v.boolean(values, v.index) ? "true" : "false");
+      if (v.string) x << xmlEscaped(v.string(values));
+      x << "\"";
+    }
+    x << "/>\n    </ScalarVariable>\n";
+  }
+  x << "  </ModelVariables>\n";
+  x << "  <ModelStructure>\n    <Outputs>\n";
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const Variable& v = table[i];
+    if (v.causality != Causality::kOutput) continue;
+    x << "      <Unknown index=\"" << i + 1 << "\" dependencies=\"";
+    bool first = true;
+    for (std::size_t k = 0; k < table.size(); ++k) {
+      if (!isInputOf(table[k], v.feedthrough)) continue;
+      x << (first ? "" : " ") << k + 1;
+      first = false;
+    }
+    x << "\"/>\n";
+  }
+  x << "    </Outputs>\n    <InitialUnknowns>\n";
+  // Every output and calculated parameter; each may depend on every input and parameter (the
+  // standing equilibrium depends on the body and the contact law), so no dependency list.
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const Variable& v = table[i];
+    if (v.causality == Causality::kOutput || v.causality == Causality::kCalculatedParameter)
+      x << "      <Unknown index=\"" << i + 1 << "\"/>\n";
+  }
+  x << "    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n";
+  return x.str();
+}
+
+}  // namespace vh::fmu

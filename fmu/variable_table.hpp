@@ -1,0 +1,75 @@
+// The FMU's variables, once: names, value references, types, causality, variability, units,
+// descriptions, allowed ranges and how each reads or writes the simulation. modelDescription.xml
+// is generated from this table (modelDescription/), and a test checks that the checked-in file
+// is what the table gives.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "simulation/cosimulation.hpp"
+
+namespace vh::fmu {
+
+// The interface's body: 6 root + 39 joint DoF (ROBIO 2011). A URDF with other sizes is refused.
+inline constexpr int kInterfaceNq = 46, kInterfaceNv = 45;
+
+enum class VariableType { kReal, kInteger, kBoolean, kString };
+enum class Causality { kParameter, kCalculatedParameter, kInput, kOutput };
+enum class Variability { kFixed, kTunable, kDiscrete, kContinuous };
+// Which inputs an output depends on directly at a communication point (the held controller
+// outputs are computed from the inputs set at the control instant that starts there).
+enum class Feedthrough { kNone, kComTarget, kHandTargets, kAllInputs };
+
+// What the master sets: parameters (fixed ones become CoSimulationSettings) and inputs.
+struct FmuValues {
+  CoSimulationSettings settings;
+  std::string urdf;  // as set: empty means the URDF in the FMU's resources
+  CoSimulationInputs inputs;
+};
+
+// What outputs and calculated parameters are read from, at the current time.
+struct OutputView {
+  const CoSimulation& simulation;
+  const CoSimulationOutputs& plant;
+  const ControllerOutput& control;
+};
+
+struct Variable {
+  std::string name;
+  VariableType type = VariableType::kReal;
+  Causality causality = Causality::kOutput;
+  Variability variability = Variability::kContinuous;
+  const char* unit = "";
+  std::string description;
+  // Parameters: the allowed range; a value outside it is refused with fmi2Error.
+  double min = -1e300, max = 1e300;
+  bool min_exclusive = false;
+  Feedthrough feedthrough = Feedthrough::kNone;
+  int index = 0;  // the component an accessor reads (x/y/z, or the entry of tau, q, v ...)
+  // Exactly one accessor, by causality and type.
+  double& (*real)(FmuValues&, int) = nullptr;          // Real parameters and inputs
+  bool& (*boolean)(FmuValues&, int) = nullptr;         // Boolean inputs
+  std::string& (*string)(FmuValues&) = nullptr;        // String parameters
+  double (*output)(const OutputView&, int) = nullptr;  // outputs and calculated parameters
+
+  bool settable() const {
+    return causality == Causality::kParameter || causality == Causality::kInput;
+  }
+};
+
+// The table; a variable's value reference is its position in it (and its ModelVariables index
+// is the position + 1).
+const std::vector<Variable>& variables();
+
+// The values an instance starts with: the defaults of the parameters, the URDF in resources,
+// and the targets at the standing pose of that body (simulation built with those settings).
+FmuValues defaultValues(const std::string& resource_urdf, const CoSimulation& simulation);
+
+// modelDescription.xml for these start values.
+std::string modelDescriptionXml(const FmuValues& start);
+// A GUID from the interface (names, types, causality, variability of every variable): it
+// changes when the interface does, and not with the start values.
+std::string interfaceGuid();
+
+}  // namespace vh::fmu
