@@ -111,6 +111,7 @@ struct CvodeIntegrator::Impl {
     if (linear_solver != nullptr) SUNLinSolFree(linear_solver);
     if (jacobian_matrix != nullptr) SUNMatDestroy(jacobian_matrix);
     if (state != nullptr) N_VDestroy(state);
+    if (interpolated != nullptr) N_VDestroy(interpolated);
     if (context != nullptr) SUNContext_Free(&context);
   }
 
@@ -166,6 +167,14 @@ struct CvodeIntegrator::Impl {
   SUNContext context = nullptr;
   void* cvode_memory = nullptr;
   N_Vector state = nullptr;  // y0 for CVODE, then the output of each advance().
+  // y(t_out) between CVODE's steps: not `state`, which CVODE also uses as its own work vector.
+  N_Vector interpolated = nullptr;
+  bool output_interpolated = false;  // the last advance() returned `interpolated`
+
+  Eigen::Map<Eigen::VectorXd> OutputView() {
+    return Eigen::Map<Eigen::VectorXd>(
+        N_VGetArrayPointer(output_interpolated ? interpolated : state), dimension);
+  }
   SUNMatrix jacobian_matrix = nullptr;
   SUNLinearSolver linear_solver = nullptr;
 
@@ -279,6 +288,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& opt
     throw std::runtime_error("CvodeIntegrator: SUNContext_Create failed");
   }
   d.state = N_VNew_Serial(n, d.context);
+  d.interpolated = N_VNew_Serial(n, d.context);
   d.jacobian_matrix = SUNDenseMatrix(n, n, d.context);
   if (d.state == nullptr || d.jacobian_matrix == nullptr) {
     throw std::runtime_error("CvodeIntegrator: cannot allocate SUNDIALS vector or matrix");
@@ -343,6 +353,7 @@ void CvodeIntegrator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& 
     throw std::invalid_argument("CvodeIntegrator::reset: t0 and y0 must be finite");
   }
   d.StateView() = y0;
+  d.output_interpolated = false;
   d.ClearFailures();
   d.Check(CVodeReInit(d.cvode_memory, t0, d.state), "CVodeReInit");
   d.stats_before_reset = d.stats;
@@ -372,7 +383,7 @@ IntegrationStatus CvodeIntegrator::advance(double t_out, double t_stop,
   }
   // CVODE refuses a zero-length interval ("tout too close to t0"), but there is nothing to do.
   if (t_out == d.time) {
-    y = d.StateView();
+    y = d.OutputView();
     return status;
   }
   if (!(t_out > d.time) || !(t_stop >= t_out)) {
@@ -403,15 +414,19 @@ IntegrationStatus CvodeIntegrator::advance(double t_out, double t_stop,
     }
     flag = CVode(d.cvode_memory, t_stop, d.state, &t_internal, CV_ONE_STEP);
   }
+  d.output_interpolated = false;
   if (flag >= 0) {
-    if (t_internal > t_out) flag = CVodeGetDky(d.cvode_memory, t_out, 0, d.state);
+    if (t_internal > t_out) {
+      flag = CVodeGetDky(d.cvode_memory, t_out, 0, d.interpolated);
+      d.output_interpolated = flag >= 0;
+    }
     if (flag >= 0) d.time = t_out;
   } else {
     CVodeGetCurrentTime(d.cvode_memory, &t_internal);
     d.time = t_internal;
   }
   d.ReadSessionStats();
-  y = d.StateView();
+  y = d.OutputView();
 
   status.flag = flag;
   status.t_reached = d.time;

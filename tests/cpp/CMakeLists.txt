@@ -20,3 +20,19 @@ if(NOT VH_SANITIZE)
   target_compile_definitions(vh_allocation_tests PRIVATE VH_DEFAULT_URDF="${VH_URDF}")
   gtest_discover_tests(vh_allocation_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The FMI functions with the FMU's own code, linked in (sanitizers cover them in that build).
+add_executable(vh_fmu_api_tests fmu_api_test.cpp ${CMAKE_SOURCE_DIR}/fmu/fmi2_functions.cpp)
+target_link_libraries(vh_fmu_api_tests PRIVATE vh_fmu_interface GTest::gtest_main)
+target_compile_definitions(vh_fmu_api_tests PRIVATE
+  VH_URDF_DIRECTORY="${CMAKE_SOURCE_DIR}/model/urdf")
+gtest_discover_tests(vh_fmu_api_tests DISCOVERY_TIMEOUT 60)
+
+# The checked-in modelDescription.xml is what the variable table gives (release build: the
+# targets' start values are floating-point results of the standing equilibrium).
+if(NOT VH_SANITIZE)
+  add_test(NAME ModelDescription.CheckedInMatchesTheVariableTable
+    COMMAND ${CMAKE_COMMAND} -E compare_files
+      ${CMAKE_SOURCE_DIR}/modelDescription/modelDescription.xml
+      ${CMAKE_BINARY_DIR}/fmu/VirtualHuman/modelDescription.xml)
+endif()

@@ -1,0 +1,351 @@
+// The FMI 2.0 functions called the way a master calls them (the same code as VirtualHuman.so,
+// linked in so that the sanitizer build runs it): lifecycle, refused calls and values, discarded
+// steps, FMU states, reset, step sizes, threads.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "fmu/fmi2/fmi2_abi.h"
+#include "fmu/variable_table.hpp"
+
+namespace {
+
+using vh::fmu::variables;
+
+struct Log {
+  std::vector<std::string> messages;
+  std::string all() const {
+    std::string text;
+    for (const std::string& m : messages) text += m + "\n";
+    return text;
+  }
+};
+
+void logger(fmi2ComponentEnvironment env, fmi2String, fmi2Status status, fmi2String category,
+            fmi2String message, ...) {
+  static_cast<Log*>(env)->messages.push_back(std::string(category) + " [" + std::to_string(status) +
+                                             "] " + message);
+}
+
+fmi2ValueReference vr(const std::string& name) {
+  const auto& table = variables();
+  for (std::size_t i = 0; i < table.size(); ++i)
+    if (table[i].name == name) return static_cast<fmi2ValueReference>(i);
+  ADD_FAILURE() << "no variable " << name;
+  return 0;
+}
+
+class Fmu {
+ public:
+  explicit Fmu(const char* name = "vh") {
+    callbacks_ = new fmi2CallbackFunctions{logger, nullptr, nullptr, nullptr, &log};
+    const std::string uri = std::string("file://") + VH_URDF_DIRECTORY;
+    c = fmi2Instantiate(name, fmi2CoSimulation, vh::fmu::interfaceGuid().c_str(), uri.c_str(),
+                        callbacks_, fmi2False, fmi2False);
+  }
+  ~Fmu() {
+    fmi2FreeInstance(c);
+    delete callbacks_;
+  }
+  Fmu(const Fmu&) = delete;
+  Fmu& operator=(const Fmu&) = delete;
+
+  // With reach_front, the hands' targets 2 m ahead at shoulder height (S1), set in
+  // initialization mode from the calculated parameters.
+  void initialize(bool reach_front = false) {
+    ASSERT_EQ(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK) << log.all();
+    ASSERT_EQ(fmi2EnterInitializationMode(c), fmi2OK) << log.all();
+    if (reach_front) reachFront();
+    ASSERT_EQ(fmi2ExitInitializationMode(c), fmi2OK) << log.all();
+  }
+  fmi2Status set(const std::string& name, double value) {
+    const fmi2ValueReference r = vr(name);
+    return fmi2SetReal(c, &r, 1, &value);
+  }
+  double get(const std::string& name) {
+    const fmi2ValueReference r = vr(name);
+    double value = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(fmi2GetReal(c, &r, 1, &value), fmi2OK) << log.all();
+    return value;
+  }
+  void reachFront() {
+    const double x = get("initial.com.x") + 2.0, z = get("model.shoulder_height");
+    ASSERT_EQ(set("target.lhand.x", x), fmi2OK);
+    ASSERT_EQ(set("target.rhand.x", x), fmi2OK);
+    ASSERT_EQ(set("target.lhand.z", z), fmi2OK);
+    ASSERT_EQ(set("target.rhand.z", z), fmi2OK);
+  }
+  // Steps of h from the current time to t_end; every output Real after each step.
+  std::vector<double> run(double t_end, double h) {
+    std::vector<double> trace;
+    std::vector<fmi2ValueReference> refs;
+    for (std::size_t i = 0; i < variables().size(); ++i)
+      if (variables()[i].causality == vh::fmu::Causality::kOutput &&
+          variables()[i].type == vh::fmu::VariableType::kReal)
+        refs.push_back(static_cast<fmi2ValueReference>(i));
+    std::vector<double> values(refs.size());
+    double t = 0.0;
+    fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &t);
+    const long steps = std::lround((t_end - t) / h);
+    const double t0 = t;
+    for (long k = 1; k <= steps; ++k) {
+      EXPECT_EQ(fmi2DoStep(c, t, t0 + k * h - t, fmi2True), fmi2OK) << log.all();
+      t = t0 + k * h;
+      EXPECT_EQ(fmi2GetReal(c, refs.data(), refs.size(), values.data()), fmi2OK);
+      trace.push_back(t);
+      trace.insert(trace.end(), values.begin(), values.end());
+    }
+    return trace;
+  }
+  bool logged(const std::string& a, const std::string& b = "") const {
+    for (const std::string& m : log.messages)
+      if (m.find(a) != std::string::npos && m.find(b) != std::string::npos) return true;
+    return false;
+  }
+
+  Log log;
+  fmi2Component c = nullptr;
+
+ private:
+  fmi2CallbackFunctions* callbacks_;
+};
+
+TEST(FmuApi, InstantiatesStandsAndTerminates) {
+  Fmu fmu;
+  ASSERT_NE(fmu.c, nullptr) << fmu.log.all();
+  EXPECT_STREQ(fmi2GetVersion(), "2.0");
+  EXPECT_STREQ(fmi2GetTypesPlatform(), "default");
+  fmu.initialize();
+  const double z0 = fmu.get("com.z");
+  EXPECT_NEAR(fmu.get("model.mass"), 70.0, 1e-9);
+  fmu.run(0.2, 0.01);
+  EXPECT_NEAR(fmu.get("com.z"), z0, 1e-4);
+  EXPECT_NEAR(fmu.get("constraint.alpha"), 1.0, 1e-12);
+  EXPECT_EQ(fmi2Terminate(fmu.c), fmi2OK);
+  EXPECT_NEAR(fmu.get("com.z"), z0, 1e-4);  // outputs still readable after terminate
+}
+
+TEST(FmuApi, InstantiationRefusesWrongTypeGuidAndLocation) {
+  Log log;
+  const fmi2CallbackFunctions callbacks{logger, nullptr, nullptr, nullptr, &log};
+  const std::string uri = std::string("file://") + VH_URDF_DIRECTORY;
+  const std::string guid = vh::fmu::interfaceGuid();
+  EXPECT_EQ(fmi2Instantiate("a", fmi2ModelExchange, guid.c_str(), uri.c_str(), &callbacks, 0, 0),
+            nullptr);
+  EXPECT_EQ(fmi2Instantiate("a", fmi2CoSimulation, "{wrong}", uri.c_str(), &callbacks, 0, 0),
+            nullptr);
+  EXPECT_EQ(fmi2Instantiate("a", fmi2CoSimulation, guid.c_str(), "http://x", &callbacks, 0, 0),
+            nullptr);
+  EXPECT_EQ(
+      fmi2Instantiate("a", fmi2CoSimulation, guid.c_str(), "file:///nonexistent", &callbacks, 0, 0),
+      nullptr);
+  ASSERT_EQ(log.messages.size(), 4u) << log.all();
+  EXPECT_NE(log.messages[0].find("co-simulation only"), std::string::npos);
+  EXPECT_NE(log.messages[1].find("{wrong}"), std::string::npos);
+  EXPECT_NE(log.messages[3].find("nonexistent"), std::string::npos) << log.all();
+}
+
+TEST(FmuApi, CallsOutOfSequenceAreIllegal) {
+  Fmu fmu;
+  EXPECT_EQ(fmi2DoStep(fmu.c, 0.0, 0.01, fmi2True), fmi2Error);
+  EXPECT_TRUE(fmu.logged("illegal call", "fmi2DoStep"));
+  EXPECT_EQ(fmi2ExitInitializationMode(fmu.c), fmi2Error);
+  const fmi2ValueReference r = vr("com.x");
+  double value = 0.0;
+  EXPECT_EQ(fmi2GetReal(fmu.c, &r, 1, &value), fmi2Error);  // not in 'instantiated'
+  fmu.initialize();
+  EXPECT_EQ(fmi2SetupExperiment(fmu.c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2Error);
+  EXPECT_EQ(fmi2EnterInitializationMode(fmu.c), fmi2Error);
+  EXPECT_EQ(fmi2DoStep(fmu.c, 0.0, 0.01, fmi2True), fmi2OK);  // the refused calls changed nothing
+  EXPECT_EQ(fmi2Terminate(fmu.c), fmi2OK);
+  EXPECT_EQ(fmi2DoStep(fmu.c, 0.01, 0.01, fmi2True), fmi2Error);
+  EXPECT_TRUE(fmu.logged("illegal call", "'terminated'")) << fmu.log.all();
+  EXPECT_EQ(fmi2SetTime(fmu.c, 0.0), fmi2Error);  // model exchange
+  EXPECT_TRUE(fmu.logged("fmi2SetTime is not supported"));
+  EXPECT_EQ(fmi2DoStep(nullptr, 0.0, 0.01, fmi2True), fmi2Error);
+  EXPECT_EQ(fmi2Reset(fmu.c), fmi2OK);  // and back to the start
+  fmu.initialize();
+  EXPECT_EQ(fmi2DoStep(fmu.c, 0.0, 0.01, fmi2True), fmi2OK);
+}
+
+TEST(FmuApi, BadValuesAreRefusedWithTheVariableAndTheValue) {
+  Fmu fmu;
+  struct Case {
+    const char* name;
+    double value;
+    const char* shown;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const Case& k :
+       {Case{"hand.kp", -1.0, "-1"}, Case{"domain.radius", 0.0, "0"}, Case{"contact.mu", 0.0, "0"},
+        Case{"control.period", -0.01, "-0.01"}, Case{"control.period", 0.0, "0"},
+        Case{"weight.com", 0.0, "0"}, Case{"target.com.x", nan, "nan"},
+        Case{"target.lhand.y", inf, "inf"}, Case{"solver.rtol", 2.0, "2"}}) {
+    fmu.log.messages.clear();
+    EXPECT_EQ(fmu.set(k.name, k.value), fmi2Error) << k.name;
+    EXPECT_TRUE(fmu.logged(std::string("'") + k.name + "'", std::string("= ") + k.shown))
+        << fmu.log.all();
+  }
+  fmu.initialize();
+  EXPECT_EQ(fmu.get("hand.kp"), 400.0);  // the refused values were not applied
+  EXPECT_EQ(fmu.get("domain.radius"), 0.05);
+  EXPECT_TRUE(std::isfinite(fmu.get("target.com.x")));
+  // A wrong value reference, a wrong type, an output, a fixed parameter after initialization.
+  const fmi2ValueReference missing = 99999;
+  double value = 1.0;
+  EXPECT_EQ(fmi2SetReal(fmu.c, &missing, 1, &value), fmi2Error);
+  EXPECT_TRUE(fmu.logged("value reference 99999 does not exist"));
+  const fmi2ValueReference enabled = vr("constraint.enabled");
+  EXPECT_EQ(fmi2SetReal(fmu.c, &enabled, 1, &value), fmi2Error);
+  EXPECT_TRUE(fmu.logged("'constraint.enabled', a Boolean variable"));
+  EXPECT_EQ(fmu.set("com.x", 1.0), fmi2Error);
+  EXPECT_TRUE(fmu.logged("'com.x' is an output"));
+  EXPECT_EQ(fmu.set("control.period", 0.02), fmi2Error);
+  EXPECT_TRUE(fmu.logged("'control.period' is a fixed parameter"));
+  const fmi2ValueReference urdf = vr("model.urdf");
+  const fmi2String path = "/tmp/x.urdf";
+  EXPECT_EQ(fmi2SetString(fmu.c, &urdf, 1, &path), fmi2Error);
+  EXPECT_TRUE(fmu.logged("'model.urdf' is a fixed parameter"));
+  // Tunable parameters and inputs are accepted between steps, and the instance still steps.
+  EXPECT_EQ(fmu.set("hand.kp", 300.0), fmi2OK);
+  EXPECT_EQ(fmu.get("hand.kp"), 300.0);
+  fmu.run(0.05, 0.01);
+  EXPECT_TRUE(std::isfinite(fmu.get("com.x")));
+}
+
+TEST(FmuApi, BadUrdfFailsInitializationWithItsPath) {
+  Fmu fmu;
+  const fmi2ValueReference urdf = vr("model.urdf");
+  const fmi2String missing = "/nonexistent/body.urdf";
+  EXPECT_EQ(fmi2SetString(fmu.c, &urdf, 1, &missing), fmi2Error);
+  EXPECT_TRUE(fmu.logged("/nonexistent/body.urdf", "no such file"));
+  // A file that exists but is not a URDF: initialization fails and says why.
+  const std::string bad = std::string(VH_URDF_DIRECTORY) + "/build_urdf.py";
+  const fmi2String bad_path = bad.c_str();
+  ASSERT_EQ(fmi2SetString(fmu.c, &urdf, 1, &bad_path), fmi2OK);
+  ASSERT_EQ(fmi2SetupExperiment(fmu.c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
+  ASSERT_EQ(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+  EXPECT_EQ(fmi2ExitInitializationMode(fmu.c), fmi2Error);
+  EXPECT_TRUE(fmu.logged("build_urdf.py")) << fmu.log.all();
+  EXPECT_EQ(fmi2Reset(fmu.c), fmi2OK);  // back to the FMU's own body
+  fmu.initialize();
+  EXPECT_NEAR(fmu.get("model.mass"), 70.0, 1e-9);
+}
+
+TEST(FmuApi, FailedIntegrationIsDiscardedWithTheLastSuccessfulTime) {
+  Fmu fmu;
+  // An accuracy CVODE cannot reach: it gives up in the first step.
+  ASSERT_EQ(fmu.set("solver.rtol", 1e-300), fmi2OK);
+  ASSERT_EQ(fmu.set("solver.atol", 1e-300), fmi2OK);
+  fmu.initialize();
+  const fmi2Status status = fmi2DoStep(fmu.c, 0.0, 0.1, fmi2True);
+  EXPECT_EQ(status, fmi2Discard) << fmu.log.all();
+  double last = -1.0;
+  EXPECT_EQ(fmi2GetRealStatus(fmu.c, fmi2LastSuccessfulTime, &last), fmi2OK);
+  EXPECT_GE(last, 0.0);
+  EXPECT_LT(last, 0.1);
+  fmi2Boolean terminated = fmi2False;
+  EXPECT_EQ(fmi2GetBooleanStatus(fmu.c, fmi2Terminated, &terminated), fmi2OK);
+  EXPECT_EQ(terminated, fmi2True);
+  EXPECT_TRUE(fmu.logged("integration failed")) << fmu.log.all();
+  EXPECT_TRUE(std::isfinite(fmu.get("com.z")));  // what was computed is still there
+  EXPECT_EQ(fmi2DoStep(fmu.c, last, 0.01, fmi2True), fmi2Error);
+  EXPECT_EQ(fmi2Terminate(fmu.c), fmi2OK);
+}
+
+TEST(FmuApi, StateRestoredOrDeserializedContinuesBitForBit) {
+  Fmu fmu;
+  fmu.initialize(true);
+  fmu.run(0.204, 0.004);  // mid-period: 0.204 s
+  fmi2FMUstate state = nullptr;
+  ASSERT_EQ(fmi2GetFMUstate(fmu.c, &state), fmi2OK) << fmu.log.all();
+  const std::vector<double> first = fmu.run(0.3, 0.004);
+  ASSERT_EQ(fmi2SetFMUstate(fmu.c, state), fmi2OK) << fmu.log.all();
+  EXPECT_EQ(fmu.run(0.3, 0.004), first);
+
+  size_t size = 0;
+  ASSERT_EQ(fmi2SerializedFMUstateSize(fmu.c, state, &size), fmi2OK);
+  std::vector<fmi2Byte> bytes(size);
+  ASSERT_EQ(fmi2SerializeFMUstate(fmu.c, state, bytes.data(), size), fmi2OK);
+  Fmu other("other");
+  fmi2FMUstate copy = nullptr;
+  ASSERT_EQ(fmi2DeSerializeFMUstate(other.c, bytes.data(), size, &copy), fmi2OK);
+  ASSERT_EQ(fmi2SetFMUstate(other.c, copy), fmi2OK) << other.log.all();
+  EXPECT_EQ(other.run(0.3, 0.004), first);
+
+  // A damaged state is refused, and the instance keeps its own.
+  std::vector<fmi2Byte> damaged(bytes.begin(), bytes.begin() + bytes.size() / 2);
+  fmi2FMUstate half = nullptr;
+  EXPECT_EQ(fmi2DeSerializeFMUstate(other.c, damaged.data(), damaged.size(), &half), fmi2OK);
+  EXPECT_EQ(fmi2SetFMUstate(other.c, half), fmi2Error);
+  EXPECT_TRUE(other.logged("truncated")) << other.log.all();
+  damaged[0] = 'X';
+  fmi2FMUstate wrong = nullptr;
+  EXPECT_EQ(fmi2DeSerializeFMUstate(other.c, damaged.data(), damaged.size(), &wrong), fmi2Error);
+  double t = 0.0;
+  fmi2GetRealStatus(other.c, fmi2LastSuccessfulTime, &t);
+  EXPECT_NEAR(t, 0.3, 1e-12);
+  for (fmi2FMUstate* s : {&half}) EXPECT_EQ(fmi2FreeFMUstate(other.c, s), fmi2OK);
+  EXPECT_EQ(fmi2FreeFMUstate(other.c, &copy), fmi2OK);
+  EXPECT_EQ(fmi2FreeFMUstate(fmu.c, &state), fmi2OK);
+  EXPECT_EQ(state, nullptr);
+}
+
+TEST(FmuApi, ResetThenRerunIsBitIdentical) {
+  Fmu fmu;
+  fmu.initialize(true);
+  const std::vector<double> first = fmu.run(0.2, 0.01);
+  ASSERT_EQ(fmi2Reset(fmu.c), fmi2OK);
+  fmu.initialize(true);
+  EXPECT_EQ(fmu.get("hand.kp"), 400.0);
+  EXPECT_EQ(fmu.run(0.2, 0.01), first);
+}
+
+TEST(FmuApi, CommunicationStepSizeDoesNotChangeTheTrajectory) {
+  std::vector<std::vector<double>> com;  // CoM every 0.1 s, per step size
+  for (double h : {0.01, 0.001, 0.02, 0.005, 0.025, 0.1}) {
+    Fmu fmu;
+    fmu.initialize(true);
+    std::vector<double> samples;
+    double t = 0.0;
+    const long steps = std::lround(0.3 / h);
+    for (long k = 1; k <= steps; ++k) {
+      ASSERT_EQ(fmi2DoStep(fmu.c, t, k * h - t, fmi2True), fmi2OK) << fmu.log.all();
+      t = k * h;
+      const double in_tenths = t / 0.1;
+      if (std::fabs(in_tenths - std::round(in_tenths)) < 1e-9)
+        for (const char* name : {"com.x", "com.y", "com.z"}) samples.push_back(fmu.get(name));
+    }
+    com.push_back(samples);
+  }
+  for (std::size_t k = 1; k < com.size(); ++k) {
+    ASSERT_EQ(com[k].size(), com[0].size());
+    for (std::size_t i = 0; i < com[0].size(); ++i)
+      EXPECT_EQ(com[k][i], com[0][i]) << "step size " << k << ", sample " << i;
+  }
+}
+
+TEST(FmuApi, InstancesInThreadsMatchSerialRuns) {
+  const auto run = [](int k, std::vector<double>& out) {
+    Fmu fmu(("vh" + std::to_string(k)).c_str());
+    fmu.set("target.lhand.y", 0.3 + 0.1 * k);
+    fmu.initialize();
+    out = fmu.run(0.1, 0.01);
+  };
+  std::vector<std::vector<double>> serial(4), parallel(4);
+  for (int k = 0; k < 4; ++k) run(k, serial[k]);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 4; ++k) threads.emplace_back(run, k, std::ref(parallel[k]));
+  for (std::thread& t : threads) t.join();
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(parallel[k], serial[k]) << "instance " << k;
+  EXPECT_NE(serial[0], serial[1]);
+}
+
+}  // namespace
