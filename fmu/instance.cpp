@@ -16,15 +16,9 @@ constexpr unsigned kReadable = kInitialization | kStepComplete | kStepFailed | k
 
 const char* kCategoryNames[4] = {"logStatusError", "logStatusWarning", "logEvents", "logAll"};
 
-std::string number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.17g", value);
-  return buffer;
-}
-
 std::string rangeText(const Variable& v) {
-  return std::string(v.min_exclusive ? "(" : "[") + number(v.min) + ", " +
-         (std::isinf(v.max) ? std::string("inf)") : number(v.max) + "]");
+  return std::string(v.min_exclusive ? "(" : "[") + formatNumber(v.min) + ", " +
+         (std::isinf(v.max) ? std::string("inf)") : formatNumber(v.max) + "]");
 }
 
 // The fixed settings, which need a new simulation when they change.
@@ -121,16 +115,16 @@ fmi2Status Instance::setupExperiment(bool tolerance_defined, double tolerance, d
                                      bool stop_time_defined, double stop_time) {
   if (!allowed("fmi2SetupExperiment", kInstantiated)) return fmi2Error;
   if (!std::isfinite(start_time))
-    return refuse("fmi2SetupExperiment: startTime = " + number(start_time) + " is not finite");
+    return refuse("fmi2SetupExperiment: startTime = " + formatNumber(start_time) + " is not finite");
   if (stop_time_defined && !(stop_time >= start_time))
-    return refuse("fmi2SetupExperiment: stopTime = " + number(stop_time) +
-                  " is before startTime = " + number(start_time));
+    return refuse("fmi2SetupExperiment: stopTime = " + formatNumber(stop_time) +
+                  " is before startTime = " + formatNumber(start_time));
   if (tolerance_defined && !(tolerance > 0.0 && tolerance < 1.0))
-    return refuse("fmi2SetupExperiment: tolerance = " + number(tolerance) +
+    return refuse("fmi2SetupExperiment: tolerance = " + formatNumber(tolerance) +
                   " is out of its range (0, 1)");
   if (tolerance_defined) {
     values_.settings.rtol = tolerance;
-    log(fmi2OK, LogCategory::kEvents, "solver.rtol = " + number(tolerance) + " (tolerance)");
+    log(fmi2OK, LogCategory::kEvents, "solver.rtol = " + formatNumber(tolerance) + " (tolerance)");
   }
   start_time_ = start_time;
   stop_time_defined_ = stop_time_defined;
@@ -181,7 +175,7 @@ fmi2Status Instance::exitInitializationMode() {
   phase_ = kStepComplete;
   terminated_ = false;
   last_successful_time_ = time();
-  log(fmi2OK, LogCategory::kEvents, "initialized at t = " + number(time()));
+  log(fmi2OK, LogCategory::kEvents, "initialized at t = " + formatNumber(time()));
   return fmi2OK;
 }
 
@@ -213,20 +207,21 @@ fmi2Status Instance::reset() {
   return fmi2OK;
 }
 
-const Variable* Instance::lookup(fmi2ValueReference vr, VariableType type,
-                                 const char* function) const {
+const Variable* Instance::lookup(fmi2ValueReference vr, VariableType type, const char* function,
+                                 const std::string& value) const {
   const std::vector<Variable>& table = variables();
   if (vr >= table.size()) {
     refuse(std::string(function) + ": value reference " + std::to_string(vr) +
-           " does not exist (0.." + std::to_string(table.size() - 1) + ")");
+           (value.empty() ? "" : " (value " + value + ")") + " does not exist (0.." +
+           std::to_string(table.size() - 1) + ")");
     return nullptr;
   }
   const Variable& v = table[vr];
   if (v.type != type) {
     const char* names[] = {"Real", "Integer", "Boolean", "String"};
-    refuse(std::string(function) + ": value reference " + std::to_string(vr) + " is '" + v.name +
-           "', a " + names[static_cast<int>(v.type)] + " variable, not " +
-           names[static_cast<int>(type)]);
+    refuse(std::string(function) + ": value reference " + std::to_string(vr) +
+           (value.empty() ? "" : " (value " + value + ")") + " is '" + v.name + "', a " +
+           names[static_cast<int>(v.type)] + " variable, not " + names[static_cast<int>(type)]);
     return nullptr;
   }
   return &v;
@@ -306,16 +301,18 @@ fmi2Status Instance::getString(const fmi2ValueReference vr[], size_t n, fmi2Stri
   return fmi2OK;
 }
 
-fmi2Status Instance::checkSettable(const Variable& v, const char* function) const {
+fmi2Status Instance::checkSettable(const Variable& v, const char* function,
+                                   const std::string& value) const {
+  const std::string what = std::string(function) + ": '" + v.name + "' = " + value;
   if (!v.settable())
-    return refuse(std::string(function) + ": '" + v.name + "' is " +
+    return refuse(what + " refused: '" + v.name + "' is " +
                   (v.causality == Causality::kOutput ? "an output" : "a calculated parameter") +
                   " and cannot be set");
   const bool fixed = v.causality == Causality::kParameter && v.variability == Variability::kFixed;
   const unsigned phases =
       fixed ? (kInstantiated | kInitialization) : (kInstantiated | kInitialization | kStepComplete);
   if (!(phase_ & phases))
-    return refuse(std::string(function) + ": '" + v.name + "' is " +
+    return refuse(what + " refused: '" + v.name + "' is " +
                   (fixed ? "a fixed parameter: it can only be set before "
                            "fmi2ExitInitializationMode"
                          : "not settable in this state (only before or between steps)"));
@@ -335,14 +332,15 @@ fmi2Status Instance::setReal(const fmi2ValueReference vr[], size_t n, const fmi2
   if (n > 0 && (vr == nullptr || value == nullptr)) return refuse("fmi2SetReal: NULL argument");
   // All values are checked before any is applied: a refused call changes nothing.
   for (size_t i = 0; i < n; ++i) {
-    const Variable* v = lookup(vr[i], VariableType::kReal, "fmi2SetReal");
-    if (v == nullptr || checkSettable(*v, "fmi2SetReal") != fmi2OK) return fmi2Error;
+    const Variable* v = lookup(vr[i], VariableType::kReal, "fmi2SetReal", formatNumber(value[i]));
+    if (v == nullptr || checkSettable(*v, "fmi2SetReal", formatNumber(value[i])) != fmi2OK)
+      return fmi2Error;
     const double x = value[i];
     if (!std::isfinite(x))
-      return refuse("fmi2SetReal: '" + v->name + "' = " + number(x) + " is not a finite number");
+      return refuse("fmi2SetReal: '" + v->name + "' = " + formatNumber(x) + " is not a finite number");
     const bool below = v->min_exclusive ? !(x > v->min) : !(x >= v->min);
     if (below || x > v->max)
-      return refuse("fmi2SetReal: '" + v->name + "' = " + number(x) + " is out of its range " +
+      return refuse("fmi2SetReal: '" + v->name + "' = " + formatNumber(x) + " is out of its range " +
                     rangeText(*v));
   }
   for (size_t i = 0; i < n; ++i) {
@@ -354,12 +352,14 @@ fmi2Status Instance::setReal(const fmi2ValueReference vr[], size_t n, const fmi2
   return fmi2OK;
 }
 
-fmi2Status Instance::setInteger(const fmi2ValueReference vr[], size_t n, const fmi2Integer[]) {
+fmi2Status Instance::setInteger(const fmi2ValueReference vr[], size_t n,
+                                const fmi2Integer value[]) {
   if (!allowed("fmi2SetInteger", kInstantiated | kInitialization | kStepComplete)) return fmi2Error;
   for (size_t i = 0; i < n; ++i) {
-    const Variable* v = lookup(vr[i], VariableType::kInteger, "fmi2SetInteger");
+    const std::string shown = value ? std::to_string(value[i]) : "?";
+    const Variable* v = lookup(vr[i], VariableType::kInteger, "fmi2SetInteger", shown);
     if (v == nullptr) return fmi2Error;
-    return checkSettable(*v, "fmi2SetInteger");  // the only Integer is an output
+    return checkSettable(*v, "fmi2SetInteger", shown);  // the only Integer is an output
   }
   return fmi2OK;
 }
@@ -369,8 +369,9 @@ fmi2Status Instance::setBoolean(const fmi2ValueReference vr[], size_t n,
   if (!allowed("fmi2SetBoolean", kInstantiated | kInitialization | kStepComplete)) return fmi2Error;
   if (n > 0 && (vr == nullptr || value == nullptr)) return refuse("fmi2SetBoolean: NULL argument");
   for (size_t i = 0; i < n; ++i) {
-    const Variable* v = lookup(vr[i], VariableType::kBoolean, "fmi2SetBoolean");
-    if (v == nullptr || checkSettable(*v, "fmi2SetBoolean") != fmi2OK) return fmi2Error;
+    const std::string shown = std::to_string(value[i]);
+    const Variable* v = lookup(vr[i], VariableType::kBoolean, "fmi2SetBoolean", shown);
+    if (v == nullptr || checkSettable(*v, "fmi2SetBoolean", shown) != fmi2OK) return fmi2Error;
     if (value[i] != fmi2True && value[i] != fmi2False)
       return refuse("fmi2SetBoolean: '" + v->name + "' = " + std::to_string(value[i]) +
                     " is neither fmi2True (1) nor fmi2False (0)");
@@ -388,8 +389,9 @@ fmi2Status Instance::setString(const fmi2ValueReference vr[], size_t n, const fm
   if (!allowed("fmi2SetString", kInstantiated | kInitialization | kStepComplete)) return fmi2Error;
   if (n > 0 && (vr == nullptr || value == nullptr)) return refuse("fmi2SetString: NULL argument");
   for (size_t i = 0; i < n; ++i) {
-    const Variable* v = lookup(vr[i], VariableType::kString, "fmi2SetString");
-    if (v == nullptr || checkSettable(*v, "fmi2SetString") != fmi2OK) return fmi2Error;
+    const std::string shown = value[i] ? std::string("'") + value[i] + "'" : "NULL";
+    const Variable* v = lookup(vr[i], VariableType::kString, "fmi2SetString", shown);
+    if (v == nullptr || checkSettable(*v, "fmi2SetString", shown) != fmi2OK) return fmi2Error;
     if (value[i] == nullptr) return refuse("fmi2SetString: '" + v->name + "' = NULL");
     const std::string path = value[i];
     if (!path.empty() && !std::ifstream(path).good())
@@ -477,7 +479,7 @@ fmi2Status Instance::getState(fmi2FMUstate* state) {
   if (blob == nullptr) blob = new StateBlob;  // else overwrite the one the master passes back
   blob->bytes = saveState();
   *state = blob;
-  log(fmi2OK, LogCategory::kEvents, "FMU state saved at t = " + number(time()));
+  log(fmi2OK, LogCategory::kEvents, "FMU state saved at t = " + formatNumber(time()));
   return fmi2OK;
 }
 
@@ -490,10 +492,16 @@ fmi2Status Instance::setState(fmi2FMUstate state) {
   try {
     restoreState(blob.bytes.data(), blob.bytes.size());
   } catch (const std::exception& e) {
-    restoreState(backup.data(), backup.size());
+    try {
+      restoreState(backup.data(), backup.size());
+    } catch (const std::exception& again) {
+      phase_ = kError;  // cannot happen for a state this instance wrote, but never half-restored
+      return refuse(std::string("fmi2SetFMUstate: ") + e.what() +
+                    "; restoring the previous state failed too: " + again.what());
+    }
     return refuse(std::string("fmi2SetFMUstate: ") + e.what());
   }
-  log(fmi2OK, LogCategory::kEvents, "FMU state restored at t = " + number(time()));
+  log(fmi2OK, LogCategory::kEvents, "FMU state restored at t = " + formatNumber(time()));
   return fmi2OK;
 }
 
@@ -549,25 +557,25 @@ fmi2Status Instance::doStep(double communication_point, double step_size) {
   if (!allowed("fmi2DoStep", kStepComplete)) return fmi2Error;
   const double now = time();
   if (!std::isfinite(communication_point) || !std::isfinite(step_size) || !(step_size > 0.0))
-    return refuse("fmi2DoStep: currentCommunicationPoint = " + number(communication_point) +
-                  ", communicationStepSize = " + number(step_size) +
+    return refuse("fmi2DoStep: currentCommunicationPoint = " + formatNumber(communication_point) +
+                  ", communicationStepSize = " + formatNumber(step_size) +
                   ": the step size must be a finite number > 0");
   if (std::fabs(communication_point - now) > 1e-9 * std::max(1.0, std::fabs(now)))
-    return refuse("fmi2DoStep: currentCommunicationPoint = " + number(communication_point) +
-                  ", but the FMU is at t = " + number(now));
+    return refuse("fmi2DoStep: currentCommunicationPoint = " + formatNumber(communication_point) +
+                  ", but the FMU is at t = " + formatNumber(now));
   const double end = communication_point + step_size;
   if (stop_time_defined_ && end > stop_time_ + 1e-9 * std::max(1.0, std::fabs(stop_time_)))
-    return refuse("fmi2DoStep: the step ends at t = " + number(end) +
-                  ", after stopTime = " + number(stop_time_));
+    return refuse("fmi2DoStep: the step ends at t = " + formatNumber(end) +
+                  ", after stopTime = " + formatNumber(stop_time_));
   const IntegrationStatus status = simulation_->advanceTo(end - start_time_);
   last_successful_time_ = time();
   if (!status.ok) {
     phase_ = kStepFailed;
     terminated_ = true;
     log(fmi2Discard, LogCategory::kWarning,
-        "fmi2DoStep: the integration failed at t = " + number(time()) + " (" + status.message +
+        "fmi2DoStep: the integration failed at t = " + formatNumber(time()) + " (" + status.message +
             "); the step is discarded and the FMU cannot continue: the results up to t = " +
-            number(time()) + " stand");
+            formatNumber(time()) + " stand");
     return fmi2Discard;
   }
   return fmi2OK;

@@ -76,8 +76,11 @@ class Instance {
   void ensureSimulation();
   // Outputs and calculated parameters need a simulation at the current time.
   bool readable(const Variable& v, const char* function);
-  const Variable* lookup(fmi2ValueReference vr, VariableType type, const char* function) const;
-  fmi2Status checkSettable(const Variable& v, const char* function) const;
+  // `value`: the text of a value being set, for the message (empty when getting).
+  const Variable* lookup(fmi2ValueReference vr, VariableType type, const char* function,
+                         const std::string& value = "") const;
+  // `value` is the text of the value the master tried to set, for the message.
+  fmi2Status checkSettable(const Variable& v, const char* function, const std::string& value) const;
   void applyToSimulation(const Variable& v);
   std::vector<std::uint8_t> saveState() const;
   void restoreState(const std::uint8_t* bytes, size_t size);

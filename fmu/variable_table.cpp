@@ -410,16 +410,6 @@ std::string xmlEscaped(const std::string& text) {
   return out;
 }
 
-// Shortest decimal that reads back to the same double.
-std::string number(double value) {
-  char buffer[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
-}
-
 bool isInputOf(const Variable& v, Feedthrough feedthrough) {
   if (v.causality != Causality::kInput) return false;
   switch (feedthrough) {
@@ -436,6 +426,15 @@ bool isInputOf(const Variable& v, Feedthrough feedthrough) {
 }
 
 }  // namespace
+
+std::string formatNumber(double value) {
+  char buffer[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  return buffer;
+}
 
 const std::vector<Variable>& variables() {
   static const std::vector<Variable> table = buildTable();  // immutable once built
@@ -560,12 +559,12 @@ std::string modelDescriptionXml(const FmuValues& start) {
     x << ">\n      <" << typeName(v.type);
     if (v.type == VariableType::kReal && v.unit[0] != '\0') x << " unit=\"" << v.unit << "\"";
     if (v.causality == Causality::kParameter && v.type == VariableType::kReal) {
-      if (v.min > -1e300) x << " min=\"" << number(v.min) << "\"";
-      if (v.max < kInf) x << " max=\"" << number(v.max) << "\"";
+      if (v.min > -1e300) x << " min=\"" << formatNumber(v.min) << "\"";
+      if (v.max < kInf) x << " max=\"" << formatNumber(v.max) << "\"";
     }
     if (v.settable()) {
       x << " start=\"";
-      if (v.real) x << number(v.real(values, v.index));
+      if (v.real) x << formatNumber(v.real(values, v.index));
       if (v.boolean) x << (v.boolean(values, v.index) ? "true" : "false");
       if (v.string) x << xmlEscaped(v.string(values));
       x << "\"";

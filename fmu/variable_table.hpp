@@ -66,6 +66,10 @@ const std::vector<Variable>& variables();
 // and the targets at the standing pose of that body (simulation built with those settings).
 FmuValues defaultValues(const std::string& resource_urdf, const CoSimulation& simulation);
 
+// The shortest decimal that reads back to the same double ("0.1", not "0.10000000000000001"),
+// for the XML and for messages.
+std::string formatNumber(double value);
+
 // modelDescription.xml for these start values.
 std::string modelDescriptionXml(const FmuValues& start);
 // A GUID from the interface (names, types, causality, variability of every variable): it

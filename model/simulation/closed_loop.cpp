@@ -133,7 +133,10 @@ void ClosedLoop::restore(SnapshotReader& archive) {
   inputs_.tau = output_.tau;
   const double start = period_index_ < 0 ? 0.0 : periodStart();
   simulator_.restartAt(start, period_start_state_, inputs_);
-  if (time > start) simulator_.integrate(time, periodEnd());
+  if (time > start)
+    simulator_.integrate(time, periodEnd());
+  else
+    simulator_.evaluate();  // the contacts and CoM of the restored state, for the outputs
   SnapshotReader replayed(monitor.bytes().data(), monitor.bytes().size());
   PlantSimulator::visitMemory(replayed, simulator_);
 }

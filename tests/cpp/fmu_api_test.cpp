@@ -201,7 +201,7 @@ TEST(FmuApi, BadValuesAreRefusedWithTheVariableAndTheValue) {
   const fmi2ValueReference missing = 99999;
   double value = 1.0;
   EXPECT_EQ(fmi2SetReal(fmu.c, &missing, 1, &value), fmi2Error);
-  EXPECT_TRUE(fmu.logged("value reference 99999 does not exist"));
+  EXPECT_TRUE(fmu.logged("value reference 99999 (value 1) does not exist"));
   const fmi2ValueReference enabled = vr("constraint.enabled");
   EXPECT_EQ(fmi2SetReal(fmu.c, &enabled, 1, &value), fmi2Error);
   EXPECT_TRUE(fmu.logged("'constraint.enabled', a Boolean variable"));
@@ -296,6 +296,46 @@ TEST(FmuApi, StateRestoredOrDeserializedContinuesBitForBit) {
   EXPECT_EQ(fmi2FreeFMUstate(other.c, &copy), fmi2OK);
   EXPECT_EQ(fmi2FreeFMUstate(fmu.c, &state), fmi2OK);
   EXPECT_EQ(state, nullptr);
+}
+
+// Outputs are read at once after a restore, without a step: they must be the saved instant's,
+// also at a control instant (where the restored period has nothing to replay).
+TEST(FmuApi, OutputsRightAfterRestoreAreTheSavedInstants) {
+  Fmu fmu;
+  fmu.initialize(true);
+  fmu.run(0.1, 0.01);
+  const std::vector<double> at_saved = fmu.run(0.11, 0.01);  // the outputs at t = 0.11
+  fmi2FMUstate state = nullptr;
+  ASSERT_EQ(fmi2GetFMUstate(fmu.c, &state), fmi2OK);
+  fmu.run(0.2, 0.01);
+  ASSERT_EQ(fmi2SetFMUstate(fmu.c, state), fmi2OK);
+  const std::vector<double> restored = fmu.run(0.11, 0.01);  // no step: reads outputs only
+  ASSERT_TRUE(restored.empty());
+  std::vector<double> now;
+  for (std::size_t i = 0; i < variables().size(); ++i)
+    if (variables()[i].causality == vh::fmu::Causality::kOutput &&
+        variables()[i].type == vh::fmu::VariableType::kReal)
+      now.push_back(fmu.get(variables()[i].name));
+  ASSERT_EQ(now.size() + 1, at_saved.size());
+  for (std::size_t i = 0; i < now.size(); ++i) EXPECT_EQ(now[i], at_saved[i + 1]) << "output " << i;
+  // In a fresh instance, from the serialized state.
+  size_t size = 0;
+  ASSERT_EQ(fmi2SerializedFMUstateSize(fmu.c, state, &size), fmi2OK);
+  std::vector<fmi2Byte> bytes(size);
+  ASSERT_EQ(fmi2SerializeFMUstate(fmu.c, state, bytes.data(), size), fmi2OK);
+  Fmu other("other");
+  fmi2FMUstate copy = nullptr;
+  ASSERT_EQ(fmi2DeSerializeFMUstate(other.c, bytes.data(), size, &copy), fmi2OK);
+  ASSERT_EQ(fmi2SetFMUstate(other.c, copy), fmi2OK);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < variables().size(); ++i) {
+    if (variables()[i].causality == vh::fmu::Causality::kOutput &&
+        variables()[i].type == vh::fmu::VariableType::kReal) {
+      EXPECT_EQ(other.get(variables()[i].name), now[k++]) << variables()[i].name;
+    }
+  }
+  fmi2FreeFMUstate(other.c, &copy);
+  fmi2FreeFMUstate(fmu.c, &state);
 }
 
 TEST(FmuApi, ResetThenRerunIsBitIdentical) {
