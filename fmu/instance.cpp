@@ -115,7 +115,8 @@ fmi2Status Instance::setupExperiment(bool tolerance_defined, double tolerance, d
                                      bool stop_time_defined, double stop_time) {
   if (!allowed("fmi2SetupExperiment", kInstantiated)) return fmi2Error;
   if (!std::isfinite(start_time))
-    return refuse("fmi2SetupExperiment: startTime = " + formatNumber(start_time) + " is not finite");
+    return refuse("fmi2SetupExperiment: startTime = " + formatNumber(start_time) +
+                  " is not finite");
   if (stop_time_defined && !(stop_time >= start_time))
     return refuse("fmi2SetupExperiment: stopTime = " + formatNumber(stop_time) +
                   " is before startTime = " + formatNumber(start_time));
@@ -337,11 +338,12 @@ fmi2Status Instance::setReal(const fmi2ValueReference vr[], size_t n, const fmi2
       return fmi2Error;
     const double x = value[i];
     if (!std::isfinite(x))
-      return refuse("fmi2SetReal: '" + v->name + "' = " + formatNumber(x) + " is not a finite number");
+      return refuse("fmi2SetReal: '" + v->name + "' = " + formatNumber(x) +
+                    " is not a finite number");
     const bool below = v->min_exclusive ? !(x > v->min) : !(x >= v->min);
     if (below || x > v->max)
-      return refuse("fmi2SetReal: '" + v->name + "' = " + formatNumber(x) + " is out of its range " +
-                    rangeText(*v));
+      return refuse("fmi2SetReal: '" + v->name + "' = " + formatNumber(x) +
+                    " is out of its range " + rangeText(*v));
   }
   for (size_t i = 0; i < n; ++i) {
     const Variable& v = variables()[vr[i]];
@@ -573,7 +575,8 @@ fmi2Status Instance::doStep(double communication_point, double step_size) {
     phase_ = kStepFailed;
     terminated_ = true;
     log(fmi2Discard, LogCategory::kWarning,
-        "fmi2DoStep: the integration failed at t = " + formatNumber(time()) + " (" + status.message +
+        "fmi2DoStep: the integration failed at t = " + formatNumber(time()) + " (" +
+            status.message +
             "); the step is discarded and the FMU cannot continue: the results up to t = " +
             formatNumber(time()) + " stand");
     return fmi2Discard;
