@@ -30,7 +30,9 @@ struct Builder {
     v.min_exclusive = min_exclusive;
     v.max = max;
     v.real = ref;
-    v.description = description;
+    // FMI 2.0's min is inclusive; an open bound is said in the description (and enforced).
+    v.description =
+        min_exclusive ? description + " (must be > " + formatNumber(min) + ")" : description;
     table.push_back(v);
   }
   void gain(const std::string& name, const char* unit, RealRef ref, const std::string& what) {

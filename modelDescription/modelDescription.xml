@@ -80,27 +80,27 @@
       <Real unit="N.m.s/rad" min="0" start="1e+01"/>
     </ScalarVariable>
     <!-- 9 -->
-    <ScalarVariable name="weight.com" valueReference="8" description="QP weight of the CoM task (ICRA 2011: 1e4)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="weight.com" valueReference="8" description="QP weight of the CoM task (ICRA 2011: 1e4) (must be &gt; 0)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" start="1e+04"/>
     </ScalarVariable>
     <!-- 10 -->
-    <ScalarVariable name="weight.hand" valueReference="9" description="QP weight of each hand task (ICRA 2011: 2000)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="weight.hand" valueReference="9" description="QP weight of each hand task (ICRA 2011: 2000) (must be &gt; 0)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" start="2e+03"/>
     </ScalarVariable>
     <!-- 11 -->
-    <ScalarVariable name="weight.waist" valueReference="10" description="QP weight of the waist task (ICRA 2011: 1000)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="weight.waist" valueReference="10" description="QP weight of the waist task (ICRA 2011: 1000) (must be &gt; 0)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" start="1e+03"/>
     </ScalarVariable>
     <!-- 12 -->
-    <ScalarVariable name="weight.contact" valueReference="11" description="QP weight of the contact forces (ICRA 2011: 1)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="weight.contact" valueReference="11" description="QP weight of the contact forces (ICRA 2011: 1) (must be &gt; 0)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" start="1"/>
     </ScalarVariable>
     <!-- 13 -->
-    <ScalarVariable name="weight.gravity" valueReference="12" description="QP weight of the root's gravity term (ICRA 2011: 1e5)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="weight.gravity" valueReference="12" description="QP weight of the root's gravity term (ICRA 2011: 1e5) (must be &gt; 0)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" start="1e+05"/>
     </ScalarVariable>
     <!-- 14 -->
-    <ScalarVariable name="domain.radius" valueReference="13" description="Radius of the CoM's admissible sphere around its target (motion constraint)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="domain.radius" valueReference="13" description="Radius of the CoM's admissible sphere around its target (motion constraint) (must be &gt; 0)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="0" start="0.05"/>
     </ScalarVariable>
     <!-- 15 -->
@@ -108,11 +108,11 @@
       <Real unit="N" min="0" start="5"/>
     </ScalarVariable>
     <!-- 16 -->
-    <ScalarVariable name="contact.mu" valueReference="15" description="Foot-ground friction coefficient (plant and QP; ICRA 2011: 1.0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.mu" valueReference="15" description="Foot-ground friction coefficient (plant and QP; ICRA 2011: 1.0) (must be &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" start="1"/>
     </ScalarVariable>
     <!-- 17 -->
-    <ScalarVariable name="contact.stiffness" valueReference="16" description="Hunt-Crossley contact stiffness k in f = k d^1.5 (1 + 1.5 c d')" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.stiffness" valueReference="16" description="Hunt-Crossley contact stiffness k in f = k d^1.5 (1 + 1.5 c d') (must be &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m1.5" min="0" start="4.7e+06"/>
     </ScalarVariable>
     <!-- 18 -->
@@ -120,7 +120,7 @@
       <Real unit="s/m" min="0" start="2"/>
     </ScalarVariable>
     <!-- 19 -->
-    <ScalarVariable name="control.period" valueReference="18" description="Control period: torques are held between control instants (ROBIO 2011: 0.01)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="control.period" valueReference="18" description="Control period: torques are held between control instants (ROBIO 2011: 0.01) (must be &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1" start="0.01"/>
     </ScalarVariable>
     <!-- 20 -->
@@ -128,11 +128,11 @@
       <Real unit="rad/s" min="0" start="4"/>
     </ScalarVariable>
     <!-- 21 -->
-    <ScalarVariable name="solver.rtol" valueReference="20" description="CVODE relative tolerance (fmi2SetupExperiment's tolerance, if given, replaces it)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.rtol" valueReference="20" description="CVODE relative tolerance (fmi2SetupExperiment's tolerance, if given, replaces it) (must be &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="1" start="1e-06"/>
     </ScalarVariable>
     <!-- 22 -->
-    <ScalarVariable name="solver.atol" valueReference="21" description="CVODE absolute tolerance of positions in m and rad (velocities: 100 times it)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.atol" valueReference="21" description="CVODE absolute tolerance of positions in m and rad (velocities: 100 times it) (must be &gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" start="1e-08"/>
     </ScalarVariable>
     <!-- 23 -->
