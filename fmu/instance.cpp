@@ -1,5 +1,6 @@
 #include "fmu/instance.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -460,6 +461,20 @@ void Instance::restoreState(const std::uint8_t* bytes, size_t size) {
     a((v.name + "/assigned").c_str(), assigned);
     assigned_[i] = assigned;
   }
+  // A state read from bytes may be damaged: the values must pass the checks fmi2SetReal makes.
+  for (const Variable& v : table) {
+    if (!v.real || !v.settable()) continue;
+    const double x = v.real(values_, v.index);
+    const bool below = v.min_exclusive ? !(x > v.min) : !(x >= v.min);
+    if (!std::isfinite(x) || below || x > v.max)
+      throw SnapshotError("the state holds '" + v.name + "' = " + formatNumber(x) +
+                          ", out of its range " + rangeText(v));
+  }
+  const unsigned known[] = {kInstantiated, kInitialization, kStepComplete,
+                            kStepFailed,   kTerminated,     kError};
+  if (std::find(std::begin(known), std::end(known), static_cast<unsigned>(phase)) ==
+      std::end(known))
+    throw SnapshotError("the state holds an unknown FMU phase " + std::to_string(phase));
   bool running = false;
   a("fmu.running", running);
   phase_ = static_cast<unsigned>(phase);

@@ -125,6 +125,15 @@ void ClosedLoop::restore(SnapshotReader& archive) {
   double time = 0.0;
   archive("loop.time", time);
   visitMemory(archive, *this);
+  // A state read from bytes may be damaged: refuse what this loop could not have written.
+  const double slack = 1e-9 * period();
+  if (!std::isfinite(time) || period_index_ < -1 ||
+      (period_index_ >= 0 && !(time >= periodStart() - slack && time <= periodEnd() + slack)) ||
+      (period_index_ < 0 && time != 0.0) || !period_start_state_.allFinite() ||
+      !output_.tau.allFinite())
+    throw SnapshotError("the state is inconsistent: t = " + std::to_string(time) +
+                        " in control period " + std::to_string(period_index_) +
+                        ", or a non-finite state or torque");
   // Replay the period from its start with the held torques (CVODE restarts at every control
   // instant where the torques jump, so its history starts there too), then put back the
   // monitor's memory, which the replay's evaluations would otherwise have advanced.
@@ -133,10 +142,14 @@ void ClosedLoop::restore(SnapshotReader& archive) {
   inputs_.tau = output_.tau;
   const double start = period_index_ < 0 ? 0.0 : periodStart();
   simulator_.restartAt(start, period_start_state_, inputs_);
-  if (time > start)
-    simulator_.integrate(time, periodEnd());
-  else
+  if (time > start) {
+    const IntegrationStatus replay = simulator_.integrate(time, periodEnd());
+    if (!replay.ok || simulator_.time() != time)
+      throw SnapshotError("the state's period could not be replayed to t = " +
+                          std::to_string(time) + ": " + replay.message);
+  } else {
     simulator_.evaluate();  // the contacts and CoM of the restored state, for the outputs
+  }
   SnapshotReader replayed(monitor.bytes().data(), monitor.bytes().size());
   PlantSimulator::visitMemory(replayed, simulator_);
 }

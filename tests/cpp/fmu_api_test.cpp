@@ -338,6 +338,37 @@ TEST(FmuApi, OutputsRightAfterRestoreAreTheSavedInstants) {
   fmi2FreeFMUstate(fmu.c, &state);
 }
 
+// Damaged bytes (every byte of a real state, flipped in turn at a stride) are refused or, if
+// they still make a valid state, accepted; never a crash (the sanitizer build runs this), and
+// the instance steps on either way.
+TEST(FmuApi, DamagedStatesNeverCrash) {
+  Fmu fmu;
+  fmu.initialize(true);
+  fmu.run(0.055, 0.005);
+  fmi2FMUstate state = nullptr;
+  ASSERT_EQ(fmi2GetFMUstate(fmu.c, &state), fmi2OK);
+  size_t size = 0;
+  ASSERT_EQ(fmi2SerializedFMUstateSize(fmu.c, state, &size), fmi2OK);
+  std::vector<fmi2Byte> bytes(size);
+  ASSERT_EQ(fmi2SerializeFMUstate(fmu.c, state, bytes.data(), size), fmi2OK);
+  int refused = 0, accepted = 0;
+  for (size_t at = 0; at < size; at += 97) {
+    std::vector<fmi2Byte> damaged = bytes;
+    damaged[at] = static_cast<fmi2Byte>(damaged[at] ^ 0x5a);
+    fmi2FMUstate copy = nullptr;
+    if (fmi2DeSerializeFMUstate(fmu.c, damaged.data(), damaged.size(), &copy) != fmi2OK) {
+      ++refused;
+      continue;
+    }
+    (fmi2SetFMUstate(fmu.c, copy) == fmi2OK ? accepted : refused)++;
+    fmi2FreeFMUstate(fmu.c, &copy);
+    ASSERT_EQ(fmi2SetFMUstate(fmu.c, state), fmi2OK) << fmu.log.all();
+  }
+  EXPECT_GT(refused, 0);
+  EXPECT_EQ(fmu.run(0.06, 0.005).size() > 0, true);
+  fmi2FreeFMUstate(fmu.c, &state);
+}
+
 TEST(FmuApi, ResetThenRerunIsBitIdentical) {
   Fmu fmu;
   fmu.initialize(true);
