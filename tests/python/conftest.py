@@ -1,7 +1,9 @@
-"""Shared fixtures: where the repository, the build and the URDF are."""
+"""Shared fixtures: where the repository, the build, its FMU and runner and the URDF are; random
+configurations of a Pinocchio model."""
 import os
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
@@ -20,6 +22,39 @@ def build_dir():
     return path
 
 
+def _built(build_dir, relative, target):
+    """A file the build makes; a test that needs it fails (not skips) when it is missing."""
+    path = build_dir / relative
+    if not path.is_file():
+        pytest.fail(f"{path} does not exist: cmake --build {build_dir} --target {target}")
+    return path
+
+
+@pytest.fixture(scope="session")
+def fmu_file(build_dir):
+    return _built(build_dir, Path("fmu") / "VirtualHuman.fmu", "VirtualHuman_fmu")
+
+
+@pytest.fixture(scope="session")
+def runner(build_dir):
+    """The C++ scenario runner (the core without the FMU, to CSV)."""
+    return _built(build_dir, Path("examples") / "vh_run_scenario", "vh_run_scenario")
+
+
 @pytest.fixture(scope="session")
 def urdf_path():
     return REPO / "model" / "urdf" / "virtual_human.urdf"
+
+
+@pytest.fixture(scope="session")
+def random_configuration():
+    """A function (model, rng) -> q for a Pinocchio model on a free flyer: the root position in
+    [-1, 1]^3, a uniformly random unit quaternion (a normalized 4-D normal draw), the joint
+    angles uniform within their limits; drawn from rng in that order (quaternion first)."""
+    def draw(model, rng):
+        lower, upper = model.lowerPositionLimit[7:], model.upperPositionLimit[7:]
+        quat = rng.normal(size=4)
+        quat /= np.linalg.norm(quat)
+        return np.concatenate([rng.uniform(-1, 1, 3), quat, rng.uniform(lower, upper)])
+
+    return draw

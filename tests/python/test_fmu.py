@@ -73,20 +73,7 @@ FORBIDDEN_SYSTEM_LIBRARIES = re.compile(r"sundials|nlopt|urdf|tinyxml|console_br
 # Fixtures
 
 
-@pytest.fixture(scope="module")
-def fmu_file(build_dir):
-    path = build_dir / "fmu" / "VirtualHuman.fmu"
-    if not path.is_file():
-        pytest.fail(f"{path} does not exist: cmake --build build --target VirtualHuman_fmu")
-    return path
-
-
-@pytest.fixture(scope="module")
-def runner(build_dir):
-    path = build_dir / "examples" / "vh_run_scenario"
-    if not path.is_file():
-        pytest.fail(f"{path} does not exist: cmake --build build --target vh_run_scenario")
-    return path
+# fmu_file and runner (the built FMU and C++ runner): conftest.py
 
 
 @pytest.fixture(scope="module")

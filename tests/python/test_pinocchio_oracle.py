@@ -18,15 +18,13 @@ def pin_model(urdf_path):
     return pin.buildModelFromUrdf(str(urdf_path), pin.JointModelFreeFlyer())
 
 
-def random_states(model, count, seed=20261212):
-    """q within the joint limits with a uniformly random unit quaternion; random v, a, tau."""
+def random_states(model, count, random_configuration, seed=20261212):
+    """q within the joint limits with a uniformly random unit quaternion (the
+    random_configuration fixture); random v, a, tau."""
     rng = np.random.default_rng(seed)
-    lower, upper = model.lowerPositionLimit[7:], model.upperPositionLimit[7:]
     states = []
     for _ in range(count):
-        quat = rng.normal(size=4)
-        quat /= np.linalg.norm(quat)
-        q = np.concatenate([rng.uniform(-1, 1, 3), quat, rng.uniform(lower, upper)])
+        q = random_configuration(model, rng)
         v, a = rng.normal(size=model.nv), rng.normal(size=model.nv)
         tau = 10.0 * rng.normal(size=model.nv)
         states.append((q, v, a, tau))
@@ -59,8 +57,8 @@ def read_probe_output(path, count):
 
 
 @pytest.fixture(scope="module")
-def probe_results(pin_model, build_dir, urdf_path, tmp_path_factory):
-    states = random_states(pin_model, STATES)
+def probe_results(pin_model, build_dir, urdf_path, tmp_path_factory, random_configuration):
+    states = random_states(pin_model, STATES, random_configuration)
     work = tmp_path_factory.mktemp("probe")
     inputs, outputs = work / "states.bin", work / "results.bin"
     np.concatenate([np.concatenate(s) for s in states]).astype("<f8").tofile(inputs)

@@ -1,0 +1,237 @@
+#!/usr/bin/env python3
+"""Runs one of the paper's scenarios on VirtualHuman.fmu through fmpy and draws its figures.
+
+    python examples/run_scenario.py front|right|ground [--no-constraint] [--duration S]
+                                    [--set name=value ...] [--out DIR] [--fmu PATH]
+
+By default the scenario runs twice, with and without the motion constraint, so that the figures
+show both side by side (--no-constraint: only the unconstrained run). Written to DIR (out/):
+- <scenario>_constrained.csv, <scenario>_unconstrained.csv: the series every 10 ms (inputs,
+  domain.radius, every output of the FMU);
+- <scenario>_force.png: the hand task force norms over time;
+- <scenario>_com.png: the CoM in the horizontal plane with the admissible sphere's boundary and
+  the initial CoM, one panel per run (Fig. 6-8 of Liu et al., ROBIO 2011);
+- <scenario>_snapshots.png: stick figures of the body at several instants, front and side views
+  (Fig. 5).
+
+Without the constraint the VH falls in `front` and `right`; the FMU's integrator then gives up
+(fmi2Discard with fmi2Terminated) and the run ends early: that is reported and the files are
+still written. Exit status: 0 done, 1 the FMU failed or is missing, 2 bad arguments (an unknown
+parameter name or a bad value: the valid names are listed on stderr).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only, no display
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import vhfmu  # noqa: E402
+
+SNAPSHOT_INSTANTS = (0.0, 1.0, 2.0, 5.0, 10.0)  # s, as many as the run covers
+RUN_LABELS = {True: "with constraint", False: "without constraint"}
+RUN_FILES = {True: "constrained", False: "unconstrained"}
+
+
+def parse_args(argv):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("scenario", choices=vhfmu.SCENARIOS)
+    parser.add_argument("--no-constraint", action="store_true",
+                        help="run only without the motion constraint")
+    parser.add_argument("--duration", type=float, default=10.0, help="simulated time, s (10)")
+    parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="NAME=VALUE",
+                        help="set an FMU parameter (repeatable)")
+    parser.add_argument("--out", type=Path, default=Path("out"), help="output folder (out/)")
+    parser.add_argument("--fmu", help="the FMU (default $VH_FMU or build/fmu/VirtualHuman.fmu)")
+    args = parser.parse_args(argv)
+    if not args.duration > 0:
+        parser.error("--duration must be positive")
+    return args
+
+
+# ---------------------------------------------------------------------------------- figures
+
+
+def plot_forces(runs: dict, title: str, path: Path):
+    """Hand task force norms over time, both hands, every run on one axes."""
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for constrained, data in runs.items():
+        style = "-" if constrained else "--"
+        ax.plot(data["time"], data["force.lhand.norm"], style, color="tab:blue",
+                label=f"left hand, {RUN_LABELS[constrained]}")
+        ax.plot(data["time"], data["force.rhand.norm"], style, color="tab:red",
+                label=f"right hand, {RUN_LABELS[constrained]}")
+    # The unconstrained force is orders of magnitude larger: a log scale keeps both readable,
+    # linear below 1 N because the constrained force goes to ~0.
+    ax.set(xlabel="time (s)", ylabel="hand task force |F| (N)", yscale="symlog", title=title)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_com(runs: dict, title: str, path: Path):
+    """The CoM in the horizontal plane, one panel per run, in the paper's frame (x right,
+    y forward: paper x = -y here, paper y = x here), with the sphere's boundary and the start."""
+    fig, axes = plt.subplots(1, len(runs), figsize=(5.2 * len(runs), 5), squeeze=False)
+    for ax, (constrained, data) in zip(axes[0], runs.items()):
+        right, forward = -data["com.y"], data["com.x"]
+        centre = (-data["target.com.y"][0], data["target.com.x"][0])
+        radius = data["domain.radius"][0]
+        ax.plot(right, forward, color="tab:green" if constrained else "tab:orange", label="CoM")
+        ax.add_patch(plt.Circle(centre, radius, fill=False, ls="--", color="k",
+                                label=f"admissible sphere (r = {radius:g} m)"))
+        ax.plot(right[0], forward[0], "ko", ms=6, label="initial CoM")
+        ax.plot(right[-1], forward[-1], "k^", ms=6, label=f"CoM at t = {data['time'][-1]:.2f} s")
+        # Both the sphere and the whole path in view, square.
+        xs = np.concatenate([right, [centre[0] - radius, centre[0] + radius]])
+        ys = np.concatenate([forward, [centre[1] - radius, centre[1] + radius]])
+        half = 0.6 * max(np.ptp(xs), np.ptp(ys), 2.5 * radius)
+        mid = (0.5 * (xs.min() + xs.max()), 0.5 * (ys.min() + ys.max()))
+        ax.set(xlim=(mid[0] - half, mid[0] + half), ylim=(mid[1] - half, mid[1] + half),
+               aspect="equal", xlabel="CoM, right (m)", ylabel="CoM, forward (m)",
+               title=RUN_LABELS[constrained])
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8, loc="best")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def snapshot_rows(data, instants) -> list:
+    """Row indices of the samples nearest to each instant (clipped to the run's end)."""
+    times = np.asarray(data["time"])
+    rows = []
+    for t in instants:
+        i = int(np.argmin(np.abs(times - min(t, times[-1]))))
+        if i not in rows:
+            rows.append(i)
+    return rows
+
+
+def plot_snapshots(runs: dict, kinematics: vhfmu.UrdfKinematics, title: str, path: Path,
+                   duration: float):
+    """Stick figures at several instants: per run a row of front views and a row of side views,
+    one column per instant, with the CoM (x), the hand targets as the constraint shrank them
+    (dots) and the original targets (+) where they are in view."""
+    instants = [t for t in SNAPSHOT_INSTANTS if t <= duration + 1e-9]
+    if len(instants) < 4:  # short runs: spread five instants over the run instead
+        instants = list(np.linspace(0.0, duration, 5))
+    q_names = [f"q[{i}]" for i in range(1, kinematics.nq + 1)]
+    panels = []  # (row, column, run, sample index, view)
+    for r, (constrained, data) in enumerate(runs.items()):
+        for c, i in enumerate(snapshot_rows(data, instants)):
+            for v, view in enumerate(vhfmu.VIEWS):
+                panels.append((2 * r + v, c, constrained, i, view))
+    ncols = max(p[1] for p in panels) + 1
+    fig, axes = plt.subplots(2 * len(runs), ncols, figsize=(2.3 * ncols, 3.0 * 2 * len(runs)),
+                             squeeze=False)
+    bounds = {view: [] for view in vhfmu.VIEWS}
+    for row, col, constrained, i, view in panels:
+        data = runs[constrained]
+        ax = axes[row][col]
+        q = np.array([data[n][i] for n in q_names])
+        bounds[view].append(vhfmu.draw_stick_figure(ax, kinematics, q, view))
+        h, k = vhfmu.VIEWS[view]
+        com = [data[f"com.{a}"][i] for a in "xyz"]
+        ax.plot(com[h], com[k], "kx", ms=6)
+        end = " (end)" if i == len(data["time"]) - 1 and data["time"][i] < duration - 1e-9 else ""
+        ax.set_title(f"{RUN_LABELS[constrained]}\n{view}, t = {data['time'][i]:.2f} s{end}",
+                     fontsize=8)
+    # Same limits for every panel of a view, so that the postures compare.
+    limits = {}
+    for view, pts in bounds.items():
+        pts = np.concatenate(pts)
+        lo, hi = pts.min(axis=0) - 0.15, pts.max(axis=0) + 0.15
+        limits[view] = (min(lo[1], 0.0) - 0.05, hi[1]), (lo[0], hi[0])
+    axes_letters = "xyz"
+    for row, col, constrained, i, view in panels:
+        data, ax = runs[constrained], axes[row][col]
+        (zlo, zhi), (hlo, hhi) = limits[view]
+        h, k = vhfmu.VIEWS[view]
+        ax.set_xlim(hlo, hhi)
+        ax.set_ylim(zlo, zhi)
+        ax.set_aspect("equal")
+        ax.set_autoscale_on(False)  # the targets below must not stretch the view
+        ax.axhline(0.0, color="0.6", lw=0.8)
+        for hand, colour in (("lhand", "tab:blue"), ("rhand", "tab:red")):
+            shrunk = [data[f"target.{hand}_constrained.{a}"][i] for a in axes_letters]
+            target = [data[f"target.{hand}.{a}"][i] for a in axes_letters]
+            ax.plot(shrunk[h], shrunk[k], ".", color=colour, ms=5)
+            ax.plot(target[h], target[k], "+", color=colour, ms=7)
+        xlabel, ylabel = vhfmu.VIEW_LABELS[view]
+        ax.set_xlabel(xlabel, fontsize=7)
+        ax.set_ylabel(ylabel, fontsize=7)
+        ax.tick_params(labelsize=6)
+    for row in axes:
+        for ax in row:
+            if not ax.has_data():
+                ax.axis("off")
+    # Panels as tall as the body needs at equal aspect: a panel's plotting area is its width
+    # less the tick labels (~0.6 in), its height that times the data's aspect plus the titles.
+    width = 2.3
+    ratio = max((zhi - zlo) / (hhi - hlo) for (zlo, zhi), (hlo, hhi) in limits.values())
+    fig.set_size_inches(width * ncols, ((width - 0.6) * ratio + 0.9) * len(axes) + 0.4)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------------------------- main
+
+
+def main(argv=None) -> int:
+    args = parse_args(sys.argv[1:] if argv is None else argv)
+    fmu, md = vhfmu.open_fmu(args.fmu, "run_scenario")  # exits with status 1 if it is missing
+    try:
+        parameters = vhfmu.validate_parameters(md, vhfmu.parse_assignments(args.overrides))
+    except ValueError as e:
+        print(f"run_scenario: {e}", file=sys.stderr)
+        if "valid parameters" not in str(e):
+            print(vhfmu.describe_parameters(md), file=sys.stderr)
+        return 2
+
+    args.out.mkdir(parents=True, exist_ok=True)
+    try:
+        pose = vhfmu.read_initial_pose(fmu, parameters)
+        targets = vhfmu.scenario_targets(args.scenario, pose)
+        runs = {}
+        for constrained in ([False] if args.no_constraint else [True, False]):
+            result = vhfmu.simulate(fmu, targets, constrained, args.duration, parameters)
+            runs[constrained] = result.data
+            csv_path = args.out / f"{args.scenario}_{RUN_FILES[constrained]}.csv"
+            vhfmu.write_csv(csv_path, result.data)
+            m = vhfmu.run_metrics(result.data, result.data["domain.radius"][0])
+            print(f"{args.scenario}, {RUN_LABELS[constrained]}: {len(result.data)} samples to "
+                  f"t = {result.t_end:.2f} s in {result.wall_time:.1f} s; max CoM excursion "
+                  f"{m['excursion_xy_over_radius']:.2f} x radius (horizontal), "
+                  f"{'fell' if m['fell'] else 'did not fall'}, mean hand force "
+                  f"{m['mean_hand_force']:.1f} N -> {csv_path}")
+            if result.stopped_early:
+                print(f"  note: {result.note()}; the files hold the run up to there")
+    except vhfmu.FmuRunError as e:
+        print(f"run_scenario: the FMU failed: {e}", file=sys.stderr)
+        return 1
+
+    title = f"{args.scenario} (S{vhfmu.SCENARIOS.index(args.scenario) + 1})"
+    plot_forces(runs, title, args.out / f"{args.scenario}_force.png")
+    plot_com(runs, title, args.out / f"{args.scenario}_com.png")
+    kinematics = vhfmu.UrdfKinematics(parameters.get("model.urdf") or vhfmu.urdf_source(fmu))
+    plot_snapshots(runs, kinematics, title, args.out / f"{args.scenario}_snapshots.png",
+                   args.duration)
+    print(f"figures: {', '.join(str(args.out / f'{args.scenario}_{k}.png') for k in ('force', 'com', 'snapshots'))}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,56 @@
+"""Shared helpers for the VirtualHuman.fmu examples (run_scenario.py, sweep.py) and their tests.
+
+What lives here, so that no script repeats it, one module a job:
+- fmu_file: locating the FMU, reading its model description and the URDF it simulates, and
+  opening it for a script (`open_fmu`);
+- parameters: checking `name=value` parameter overrides against the FMU's parameters;
+- scenarios: the paper's scenarios as input targets (the same formulas as
+  model/simulation/scenario.cpp), the input signals, what a run records;
+- results: what a run gives back (RunResult, LogMessage, FmuRunError);
+- single_run: one run through fmpy.simulate_fmu (`simulate`);
+- session: many runs on one FMU2Slave instance reused with fmi2Reset (`FmuSession`), with the
+  FMU's log messages captured;
+- metrics: per-run summary numbers (`run_metrics`);
+- dask_worker: one sweep run (`sweep_run`) on a per-process cached session, and this
+  package as a zip for the workers (`package_zip`);
+- csv_io: CSV in and out;
+- kinematics: forward kinematics from the URDF in numpy (`UrdfKinematics`);
+- drawing: a stick-figure drawing (`draw_stick_figure`).
+
+Everything the scripts and tests use is re-exported here: `import vhfmu; vhfmu.simulate(...)`.
+
+Conventions (DESIGN.md): world x forward, y left, z up; q = [root position (3), root quaternion
+(x, y, z, w), 39 joint angles in depth-first URDF order].
+"""
+from __future__ import annotations
+
+from .csv_io import read_csv, write_csv
+from .dask_worker import SWEEP_KEYS, cached_session, package_zip, sweep_run, warm_worker
+from .drawing import VIEW_LABELS, VIEWS, draw_stick_figure
+from .fmu_file import (DEFAULT_FMU, REPO, REPO_URDF, fmu_path, model_description, open_fmu,
+                       urdf_source, variables)
+from .kinematics import UrdfJoint, UrdfKinematics, quaternion_matrix
+from .metrics import METRIC_KEYS, run_metrics
+from .parameters import _bound  # noqa: F401 - a variable's declared min/max; the tests read it
+from .parameters import (describe_parameters, parameter_variables, parse_assignments,
+                         validate_parameters)
+from .results import (FMI2_DISCARD, FMI2_ERROR, FMI2_FATAL, FMI2_OK, FMI2_WARNING, STATUS_LABELS,
+                      FmuRunError, LogMessage, RunResult)
+from .scenarios import (CONSTRAINT_INPUT, GROUND_TARGET_HEIGHT, INPUT_NAMES, OUTPUT_INTERVAL,
+                        RECORDED_PARAMETERS, SCENARIO_DISTANCE, SCENARIOS, TARGET_NAMES,
+                        InitialPose, input_signals, recorded_names, scenario_targets)
+from .session import FmuSession, read_initial_pose, run_many
+from .single_run import simulate
+
+__all__ = [
+    "CONSTRAINT_INPUT", "DEFAULT_FMU", "FMI2_DISCARD", "FMI2_ERROR", "FMI2_FATAL", "FMI2_OK",
+    "FMI2_WARNING", "GROUND_TARGET_HEIGHT", "INPUT_NAMES", "METRIC_KEYS", "OUTPUT_INTERVAL",
+    "RECORDED_PARAMETERS", "REPO", "REPO_URDF", "SCENARIO_DISTANCE", "SCENARIOS", "STATUS_LABELS",
+    "SWEEP_KEYS", "TARGET_NAMES", "VIEW_LABELS", "VIEWS", "FmuRunError", "FmuSession",
+    "InitialPose", "LogMessage", "RunResult", "UrdfJoint", "UrdfKinematics", "cached_session",
+    "describe_parameters", "draw_stick_figure", "fmu_path", "input_signals", "model_description",
+    "open_fmu", "package_zip", "parameter_variables", "parse_assignments", "quaternion_matrix",
+    "read_csv", "read_initial_pose", "recorded_names", "run_many", "run_metrics",
+    "scenario_targets", "simulate", "sweep_run", "urdf_source", "validate_parameters",
+    "variables", "warm_worker", "write_csv",
+]

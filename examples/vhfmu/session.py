@@ -1,0 +1,271 @@
+"""Many runs on one FMU2Slave instance reused with fmi2Reset (FmuSession, run_many), with the
+FMU's log messages captured; the standing pose read from an initialization."""
+from __future__ import annotations
+
+import math
+import os
+import shutil
+import time
+from ctypes import byref, c_double, c_int, c_uint
+from typing import Iterable, Mapping
+
+import numpy as np
+
+from .fmu_file import fmu_path, model_description, variables
+from .parameters import describe_parameters
+from .results import FMI2_DISCARD, FMI2_FATAL, FmuRunError, RunResult, _logger_recorder
+from .scenarios import CONSTRAINT_INPUT, INPUT_NAMES, OUTPUT_INTERVAL, InitialPose, recorded_names
+
+
+class FmuSession:
+    """One FMU2Slave instance, instantiated once and reused for many runs with fmi2Reset.
+
+    Every run starts with fmi2Reset (after which the instance is back in the "instantiated"
+    state, whatever the previous run left: terminated, or the error state after a rejected
+    value), then follows the call sequence of fmpy's simulate_fmu, so that a run here gives the
+    same numbers as fmpy.simulate_fmu of the same inputs. The FMU's log messages are captured
+    through the logger callback and returned with each run. Only an fmi2Fatal makes the
+    instance unusable (`broken`); the sweep then builds a new session.
+    """
+
+    def __init__(self, fmu: str | os.PathLike | None = None, unzipdir: str | os.PathLike | None = None,
+                 instance_name: str = "VirtualHuman"):
+        import fmpy
+        from fmpy import calloc, free
+        from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                               fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+
+        self.path = fmu_path(fmu)
+        self.md = model_description(self.path)
+        self._own_dir = unzipdir is None
+        self.unzipdir = str(fmpy.extract(str(self.path), unzipdir))
+        self.messages: list = []
+        # The callback structure and the ctypes wrapper must outlive the instance: keep them.
+        self._callbacks = fmi2CallbackFunctions()
+        self._callbacks.logger = fmi2CallbackLoggerTYPE(_logger_recorder(self.messages))
+        self._callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self._callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        try:
+            # The FMU's logger is variadic; fmpy's C proxy formats the message before Python sees it.
+            from fmpy.logging import addLoggerProxy
+
+            addLoggerProxy(byref(self._callbacks))
+        except Exception:  # noqa: BLE001 - without the proxy we still get the unformatted text
+            pass
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier,
+                             instanceName=instance_name)
+        self.fmu.instantiate(visible=False, callbacks=self._callbacks, loggingOn=False)
+        self.broken = False
+        self.runs = 0
+        self._vars = variables(self.md)
+        exp = self.md.defaultExperiment
+        self._tolerance = None if exp is None or exp.tolerance is None else float(exp.tolerance)
+        self._names = recorded_names(self.md)
+        self._getters = self._make_getters(self._names)
+        self._input_setters = self._make_setters(INPUT_NAMES)
+        self._poses: dict = {}
+
+    # -- value access through preallocated ctypes arrays (one FMI call per type and sample)
+
+    def _make_getters(self, names):
+        by_type: dict = {}
+        for column, name in enumerate(names):
+            v = self._vars[name]
+            by_type.setdefault(v.type, []).append((column, v.valueReference))
+        getters = []
+        for kind, entries in by_type.items():
+            cols = np.array([c for c, _ in entries])
+            vrs = (c_uint * len(entries))(*[vr for _, vr in entries])
+            values = ((c_double if kind == "Real" else c_int) * len(entries))()
+            function = getattr(self.fmu, {"Real": "fmi2GetReal", "Boolean": "fmi2GetBoolean"}.get(
+                kind, "fmi2GetInteger"))
+            getters.append((function, cols, vrs, values))
+        return getters
+
+    def _make_setters(self, names):
+        setters = []
+        for kind in ("Real", "Integer", "Boolean"):
+            chosen = [n for n in names if self._vars[n].type == kind]
+            if chosen:
+                vrs = (c_uint * len(chosen))(*[self._vars[n].valueReference for n in chosen])
+                values = ((c_double if kind == "Real" else c_int) * len(chosen))()
+                setters.append((getattr(self.fmu, f"fmi2Set{kind}"), chosen, vrs, values))
+        return setters
+
+    def _sample(self, row: np.ndarray):
+        component = self.fmu.component
+        for function, cols, vrs, values in self._getters:
+            function(component, vrs, len(vrs), values)
+            row[cols] = values[:]
+
+    def _set_inputs(self, inputs: Mapping[str, object]):
+        component = self.fmu.component
+        for function, names, vrs, values in self._input_setters:
+            for i, name in enumerate(names):
+                values[i] = inputs[name]
+            function(component, vrs, len(vrs), values)
+
+    def _set_parameters(self, parameters: Mapping[str, object]):
+        # In the model description's order, as fmpy's simulate_fmu sets start values, and one
+        # call per variable, so that a rejected value is named in the exception too.
+        unknown = [n for n in parameters if n not in self._vars]
+        if unknown:
+            raise ValueError(f"unknown parameters {unknown}\n{describe_parameters(self.md)}")
+        order = {name: i for i, name in enumerate(self._vars)}
+        for name in sorted(parameters, key=order.__getitem__):
+            v, value = self._vars[name], parameters[name]
+            if v.type == "Real":
+                setter, converted = self.fmu.setReal, float(value)
+            elif v.type in ("Integer", "Enumeration"):
+                setter, converted = self.fmu.setInteger, int(value)
+            elif v.type == "Boolean":
+                setter, converted = self.fmu.setBoolean, bool(value)
+            else:
+                setter, converted = self.fmu.setString, str(value)
+            self._call(f"setting {name} = {converted!r}", setter, [v.valueReference], [converted])
+
+    # -- lifecycle
+
+    def _call(self, what: str, function, *args):
+        """Runs an FMI call; an fmi2Error/fmi2Fatal becomes FmuRunError with the log so far."""
+        from fmpy.fmi1 import FMICallException
+
+        try:
+            return function(*args)
+        except FMICallException as e:
+            if e.status >= FMI2_FATAL:
+                self.broken = True
+            raise FmuRunError(f"{what}: {e}", self.messages, e.status) from e
+
+    def _begin(self, parameters: Mapping[str, object], duration: float | None):
+        """fmi2Reset, fmi2SetupExperiment and the parameters: the instance in 'instantiated'."""
+        if self.broken:
+            raise FmuRunError("the FMU instance is unusable after an earlier fmi2Fatal")
+        self.messages.clear()
+        self._call("fmi2Reset", self.fmu.reset)
+        self._call("fmi2SetupExperiment", self.fmu.setupExperiment, self._tolerance, 0.0, duration)
+        self._set_parameters(parameters)
+
+    def initial_pose(self, parameters: Mapping[str, object] | None = None) -> InitialPose:
+        """The standing pose (calculated parameters), from an initialization with `parameters`;
+        cached per parameter set, as it costs one static-equilibrium solve."""
+        parameters = dict(parameters or {})
+        key = tuple(sorted((k, repr(v)) for k, v in parameters.items()))
+        if key not in self._poses:
+            self._begin(parameters, None)
+            self._call("fmi2EnterInitializationMode", self.fmu.enterInitializationMode)
+            self._call("fmi2ExitInitializationMode", self.fmu.exitInitializationMode)
+            names = ["model.mass", "model.shoulder_height"] + [
+                f"initial.{p}.{a}" for p in ("com", "lhand", "rhand") for a in "xyz"]
+            values = self._call("reading the initial pose", self.fmu.getReal,
+                                [self._vars[n].valueReference for n in names])
+            self._call("fmi2Terminate", self.fmu.terminate)
+            self._poses[key] = InitialPose(values[0], values[1], tuple(values[2:5]),
+                                           tuple(values[5:8]), tuple(values[8:11]))
+        return self._poses[key]
+
+    def run(self, targets: Mapping[str, float], constraint: bool = True, duration: float = 10.0,
+            parameters: Mapping[str, object] | None = None) -> RunResult:
+        """One run on this instance; same call sequence and communication points as fmpy's
+        simulate_fmu (its step sizes are differences of multiples of the output interval)."""
+        from fmpy.fmi1 import FMICallException
+        from fmpy.fmi2 import fmi2LastSuccessfulTime, fmi2Terminated
+
+        start_wall = time.perf_counter()
+        duration = float(duration)
+        parameters = dict(parameters or {})
+        inputs = dict(targets)
+        inputs[CONSTRAINT_INPUT] = bool(constraint)
+        steps = int(round(duration / OUTPUT_INTERVAL))
+        rows = np.empty((steps + 2, 1 + len(self._names)))  # +1 for t = 0, +1 for a final sample
+
+        self._begin(parameters, duration)
+        self._call("fmi2EnterInitializationMode", self.fmu.enterInitializationMode)
+        self._call("setting the inputs", self._set_inputs, inputs)
+        self._call("fmi2ExitInitializationMode", self.fmu.exitInitializationMode)
+        self.runs += 1
+
+        t, n, count, stopped = 0.0, 0, 0, False
+        rows[0, 0] = t
+        self._sample(rows[0, 1:])
+        count = 1
+        while not (t > duration or math.isclose(t, duration)):
+            next_point = (n + 1) * OUTPUT_INTERVAL
+            if next_point > duration and not math.isclose(next_point, duration):
+                next_point = duration
+            self._call("setting the inputs", self._set_inputs, inputs)
+            try:
+                self.fmu.doStep(t, next_point - t)
+                t = next_point
+            except FMICallException as e:
+                terminated = e.status == FMI2_DISCARD and self._call(
+                    "fmi2GetBooleanStatus", self.fmu.getBooleanStatus, fmi2Terminated)
+                if not terminated:
+                    if e.status >= FMI2_FATAL:
+                        self.broken = True
+                    raise FmuRunError(f"fmi2DoStep at t = {t:.4f} s: {e}", self.messages,
+                                      e.status) from e
+                # The FMU gave up (a fall drove the integrator out): keep what it reached.
+                t = self._call("fmi2GetRealStatus", self.fmu.getRealStatus, fmi2LastSuccessfulTime)
+                stopped = True
+            if count == len(rows):
+                rows = np.concatenate([rows, np.empty_like(rows[:1])])
+            rows[count, 0] = t
+            self._sample(rows[count, 1:])
+            count += 1
+            if stopped:
+                break
+            if math.isclose(t, (n + 1) * OUTPUT_INTERVAL):
+                n += 1
+        self._call("fmi2Terminate", self.fmu.terminate)
+        data = self._structured(rows[:count])
+        return RunResult(data, duration, stopped, list(self.messages),
+                         time.perf_counter() - start_wall)
+
+    def _structured(self, rows: np.ndarray) -> np.ndarray:
+        kinds = {"Real": np.float64, "Integer": np.int32, "Enumeration": np.int32,
+                 "Boolean": np.bool_}
+        dtype = [("time", np.float64)] + [(n, kinds[self._vars[n].type]) for n in self._names]
+        out = np.empty(len(rows), dtype=dtype)
+        for i, (name, _) in enumerate(dtype):
+            out[name] = rows[:, i]
+        return out
+
+    def close(self):
+        """Frees the instance (unless it is broken: after fmi2Fatal no call is allowed) and
+        removes the extracted FMU if this session extracted it."""
+        if getattr(self, "fmu", None) is not None and not self.broken:
+            try:
+                self.fmu.freeInstance()
+            except Exception:  # noqa: BLE001 - closing must not raise
+                pass
+        self.fmu = None
+        if self._own_dir:
+            shutil.rmtree(self.unzipdir, ignore_errors=True)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+def read_initial_pose(fmu: str | os.PathLike | None = None,
+                      parameters: Mapping[str, object] | None = None) -> InitialPose:
+    """The standing pose: instantiate, initialize, read the calculated parameters, terminate."""
+    with FmuSession(fmu) as session:
+        return session.initial_pose(parameters)
+
+
+def run_many(session: FmuSession, runs: Iterable[Mapping]) -> list:
+    """Runs each `{targets, constraint, duration, parameters}` mapping on one session (one FMU
+    instance, fmi2Reset between runs); returns RunResult or the FmuRunError of each run."""
+    results = []
+    for spec in runs:
+        try:
+            results.append(session.run(spec["targets"], spec.get("constraint", True),
+                                       spec.get("duration", 10.0), spec.get("parameters")))
+        except FmuRunError as e:
+            results.append(e)
+    return results
