@@ -22,6 +22,12 @@ std::string rangeText(const Variable& v) {
          (std::isinf(v.max) ? std::string("inf)") : formatNumber(v.max) + "]");
 }
 
+// Finite and inside the variable's range: what fmi2SetReal accepts.
+bool acceptable(const Variable& v, double x) {
+  const bool below = v.min_exclusive ? !(x > v.min) : !(x >= v.min);
+  return std::isfinite(x) && !below && !(x > v.max);
+}
+
 // The fixed settings, which need a new simulation when they change.
 bool sameFixedSettings(const CoSimulationSettings& a, const CoSimulationSettings& b) {
   return a.urdf_path == b.urdf_path && a.plant.contact.friction == b.plant.contact.friction &&
@@ -72,7 +78,8 @@ fmi2Status Instance::refuse(const std::string& message) const {
 
 bool Instance::allowed(const char* function, unsigned phases) const {
   if (phase_ & phases) {
-    log(fmi2OK, LogCategory::kAll, std::string(function) + " called");
+    if (category_on_[static_cast<int>(LogCategory::kAll)])
+      log(fmi2OK, LogCategory::kAll, std::string(function) + " called");
     return true;
   }
   const char* state = phase_ == kInstantiated     ? "instantiated"
@@ -160,6 +167,13 @@ void Instance::ensureSimulation() {
   simulation_->setInputs(values_.inputs);
 }
 
+void Instance::startSimulationOver() {
+  ensureSimulation();  // the same simulation if its fixed settings did not change
+  simulation_->reset();
+  simulation_->setControllerParameters(values_.settings.control);
+  simulation_->setInputs(values_.inputs);
+}
+
 fmi2Status Instance::enterInitializationMode() {
   if (!allowed("fmi2EnterInitializationMode", kInstantiated)) return fmi2Error;
   phase_ = kInitialization;
@@ -197,10 +211,7 @@ fmi2Status Instance::reset() {
   terminated_ = false;
   phase_ = kInstantiated;
   try {
-    ensureSimulation();  // the same simulation if its fixed settings are the defaults
-    simulation_->reset();
-    simulation_->setControllerParameters(values_.settings.control);
-    simulation_->setInputs(values_.inputs);
+    startSimulationOver();
   } catch (const std::exception& e) {
     phase_ = kError;
     return refuse(std::string("fmi2Reset: ") + e.what());
@@ -341,8 +352,7 @@ fmi2Status Instance::setReal(const fmi2ValueReference vr[], size_t n, const fmi2
     if (!std::isfinite(x))
       return refuse("fmi2SetReal: '" + v->name + "' = " + formatNumber(x) +
                     " is not a finite number");
-    const bool below = v->min_exclusive ? !(x > v->min) : !(x >= v->min);
-    if (below || x > v->max)
+    if (!acceptable(*v, x))
       return refuse("fmi2SetReal: '" + v->name + "' = " + formatNumber(x) +
                     " is out of its range " + rangeText(*v));
   }
@@ -410,40 +420,10 @@ fmi2Status Instance::setString(const fmi2ValueReference vr[], size_t n, const fm
 }
 
 // The FMU state: the instance's own fields, every settable variable by its FMI name (so a
-// state names what it holds), then the simulation's memory.
-std::vector<std::uint8_t> Instance::saveState() const {
-  SnapshotWriter a;
-  a("fmu.interface", interfaceGuid());
-  a("fmu.phase", static_cast<long long>(phase_));
-  a("fmu.start_time", start_time_);
-  a("fmu.stop_time_defined", stop_time_defined_);
-  a("fmu.stop_time", stop_time_);
-  a("fmu.last_successful_time", last_successful_time_);
-  a("fmu.terminated", terminated_);
-  FmuValues values = values_;  // the accessors take a mutable reference
-  const std::vector<Variable>& table = variables();
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    const Variable& v = table[i];
-    if (!v.settable()) continue;
-    if (v.real) a(v.name.c_str(), v.real(values, v.index));
-    if (v.boolean) a(v.name.c_str(), v.boolean(values, v.index));
-    if (v.string) a(v.name.c_str(), v.string(values));
-    a((v.name + "/assigned").c_str(), static_cast<bool>(assigned_[i]));
-  }
-  const bool running = (phase_ & (kStepComplete | kStepFailed | kTerminated)) && simulation_;
-  a("fmu.running", running);
-  if (running) simulation_->save(a);
-  return a.bytes();
-}
-
-void Instance::restoreState(const std::uint8_t* bytes, size_t size) {
-  SnapshotReader a(bytes, size);
-  std::string interface;
-  a("fmu.interface", interface);
-  if (interface != interfaceGuid())
-    throw SnapshotError("the state is of another FMU interface (" + interface + ", this is " +
-                        interfaceGuid() + ")");
-  long long phase = 0;
+// state names what it holds), then the simulation's memory. One list serves the writer and the
+// reader, so that they cannot drift apart.
+template <class Archive>
+void Instance::visitState(Archive& a, long long& phase, bool& running) {
   a("fmu.phase", phase);
   a("fmu.start_time", start_time_);
   a("fmu.stop_time_defined", stop_time_defined_);
@@ -457,34 +437,51 @@ void Instance::restoreState(const std::uint8_t* bytes, size_t size) {
     if (v.real) a(v.name.c_str(), v.real(values_, v.index));
     if (v.boolean) a(v.name.c_str(), v.boolean(values_, v.index));
     if (v.string) a(v.name.c_str(), v.string(values_));
-    bool assigned = false;
+    bool assigned = assigned_[i];
     a((v.name + "/assigned").c_str(), assigned);
     assigned_[i] = assigned;
   }
+  a("fmu.running", running);
+}
+
+std::vector<std::uint8_t> Instance::saveState() {
+  SnapshotWriter a;
+  a("fmu.interface", interfaceGuid());
+  long long phase = phase_;
+  bool running = (phase_ & (kStepComplete | kStepFailed | kTerminated)) && simulation_;
+  visitState(a, phase, running);
+  if (running) simulation_->save(a);
+  return a.bytes();
+}
+
+void Instance::restoreState(const std::uint8_t* bytes, size_t size) {
+  SnapshotReader a(bytes, size);
+  std::string interface;
+  a("fmu.interface", interface);
+  if (interface != interfaceGuid())
+    throw SnapshotError("the state is of another FMU interface (" + interface + ", this is " +
+                        interfaceGuid() + ")");
+  long long phase = 0;
+  bool running = false;
+  visitState(a, phase, running);
   // A state read from bytes may be damaged: the values must pass the checks fmi2SetReal makes.
-  for (const Variable& v : table) {
-    if (!v.real || !v.settable()) continue;
-    const double x = v.real(values_, v.index);
-    const bool below = v.min_exclusive ? !(x > v.min) : !(x >= v.min);
-    if (!std::isfinite(x) || below || x > v.max)
-      throw SnapshotError("the state holds '" + v.name + "' = " + formatNumber(x) +
-                          ", out of its range " + rangeText(v));
+  for (const Variable& v : variables()) {
+    if (v.real && v.settable() && !acceptable(v, v.real(values_, v.index)))
+      throw SnapshotError("the state holds '" + v.name +
+                          "' = " + formatNumber(v.real(values_, v.index)) + ", out of its range " +
+                          rangeText(v));
   }
   const unsigned known[] = {kInstantiated, kInitialization, kStepComplete,
                             kStepFailed,   kTerminated,     kError};
   if (std::find(std::begin(known), std::end(known), static_cast<unsigned>(phase)) ==
       std::end(known))
     throw SnapshotError("the state holds an unknown FMU phase " + std::to_string(phase));
-  bool running = false;
-  a("fmu.running", running);
   phase_ = static_cast<unsigned>(phase);
-  ensureSimulation();
   if (running) {
+    ensureSimulation();
     simulation_->restore(a);
   } else {
-    simulation_->reset();
-    simulation_->setControllerParameters(values_.settings.control);
-    simulation_->setInputs(values_.inputs);
+    startSimulationOver();
   }
   a.expectEnd();
 }

@@ -82,7 +82,11 @@ class Instance {
   // `value` is the text of the value the master tried to set, for the message.
   fmi2Status checkSettable(const Variable& v, const char* function, const std::string& value) const;
   void applyToSimulation(const Variable& v);
-  std::vector<std::uint8_t> saveState() const;
+  // From the start (t = 0) with the current values: reset and restored states before stepping.
+  void startSimulationOver();
+  template <class Archive>
+  void visitState(Archive& archive, long long& phase, bool& running);
+  std::vector<std::uint8_t> saveState();
   void restoreState(const std::uint8_t* bytes, size_t size);
   double time() const;
 

@@ -171,7 +171,7 @@ struct CvodeIntegrator::Impl {
   N_Vector interpolated = nullptr;
   bool output_interpolated = false;  // the last advance() returned `interpolated`
 
-  Eigen::Map<Eigen::VectorXd> OutputView() {
+  Eigen::Map<Eigen::VectorXd> LastOutput() {
     return Eigen::Map<Eigen::VectorXd>(
         N_VGetArrayPointer(output_interpolated ? interpolated : state), dimension);
   }
@@ -383,7 +383,7 @@ IntegrationStatus CvodeIntegrator::advance(double t_out, double t_stop,
   }
   // CVODE refuses a zero-length interval ("tout too close to t0"), but there is nothing to do.
   if (t_out == d.time) {
-    y = d.OutputView();
+    y = d.LastOutput();
     return status;
   }
   if (!(t_out > d.time) || !(t_stop >= t_out)) {
@@ -426,7 +426,7 @@ IntegrationStatus CvodeIntegrator::advance(double t_out, double t_stop,
     d.time = t_internal;
   }
   d.ReadSessionStats();
-  y = d.OutputView();
+  y = d.LastOutput();
 
   status.flag = flag;
   status.t_reached = d.time;

@@ -134,15 +134,20 @@ void CoSimulation::updateOutputs() {
   outputs_stale_ = false;
 }
 
+template <class Archive, class Self>
+void CoSimulation::visitMemory(Archive& a, Self& self) {
+  a("inputs.com", self.inputs_.targets.com);
+  a("inputs.lhand", self.inputs_.targets.lhand);
+  a("inputs.rhand", self.inputs_.targets.rhand);
+  a("inputs.constraint_enabled", self.inputs_.constraint_enabled);
+  a("control_stale", self.control_stale_);
+  visitControllerParameters(a, self.parameters_);
+}
+
 void CoSimulation::save(SnapshotWriter& archive) const {
   archive("model.nq", plant_.model.nq);
   archive("model.nv", plant_.model.nv);
-  archive("inputs.com", inputs_.targets.com);
-  archive("inputs.lhand", inputs_.targets.lhand);
-  archive("inputs.rhand", inputs_.targets.rhand);
-  archive("inputs.constraint_enabled", inputs_.constraint_enabled);
-  archive("control_stale", control_stale_);
-  visitControllerParameters(archive, parameters_);
+  visitMemory(archive, *this);
   loop_.save(archive);
 }
 
@@ -155,12 +160,7 @@ void CoSimulation::restore(SnapshotReader& archive) {
                         std::to_string(nv) + "; this instance's has nq " +
                         std::to_string(plant_.model.nq) + ", nv " +
                         std::to_string(plant_.model.nv));
-  archive("inputs.com", inputs_.targets.com);
-  archive("inputs.lhand", inputs_.targets.lhand);
-  archive("inputs.rhand", inputs_.targets.rhand);
-  archive("inputs.constraint_enabled", inputs_.constraint_enabled);
-  archive("control_stale", control_stale_);
-  visitControllerParameters(archive, parameters_);
+  visitMemory(archive, *this);
   loop_.restore(archive);
   outputs_stale_ = true;
 }

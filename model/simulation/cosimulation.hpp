@@ -85,6 +85,8 @@ class CoSimulation {
   void restore(SnapshotReader& archive);
 
  private:
+  template <class Archive, class Self>
+  static void visitMemory(Archive& archive, Self& self);
   void ensureControl();
   void updateOutputs();
 

@@ -81,15 +81,36 @@ class Fmu {
     ASSERT_EQ(set("target.lhand.z", z), fmi2OK);
     ASSERT_EQ(set("target.rhand.z", z), fmi2OK);
   }
-  // Steps of h from the current time to t_end; every output Real after each step.
-  std::vector<double> run(double t_end, double h) {
-    std::vector<double> trace;
+  // Every Real output now.
+  std::vector<double> outputs() {
     std::vector<fmi2ValueReference> refs;
     for (std::size_t i = 0; i < variables().size(); ++i)
       if (variables()[i].causality == vh::fmu::Causality::kOutput &&
           variables()[i].type == vh::fmu::VariableType::kReal)
         refs.push_back(static_cast<fmi2ValueReference>(i));
     std::vector<double> values(refs.size());
+    EXPECT_EQ(fmi2GetReal(c, refs.data(), refs.size(), values.data()), fmi2OK) << log.all();
+    return values;
+  }
+  // A state's bytes (fmi2SerializeFMUstate).
+  std::vector<fmi2Byte> serialize(fmi2FMUstate state) {
+    size_t size = 0;
+    EXPECT_EQ(fmi2SerializedFMUstateSize(c, state, &size), fmi2OK);
+    std::vector<fmi2Byte> bytes(size);
+    EXPECT_EQ(fmi2SerializeFMUstate(c, state, bytes.data(), size), fmi2OK);
+    return bytes;
+  }
+  // Deserializes the bytes and sets the state; fmi2OK if both were accepted.
+  fmi2Status restore(const std::vector<fmi2Byte>& bytes) {
+    fmi2FMUstate copy = nullptr;
+    fmi2Status status = fmi2DeSerializeFMUstate(c, bytes.data(), bytes.size(), &copy);
+    if (status == fmi2OK) status = fmi2SetFMUstate(c, copy);
+    if (copy != nullptr) fmi2FreeFMUstate(c, &copy);
+    return status;
+  }
+  // Steps of h from the current time to t_end; the time and every output Real after each step.
+  std::vector<double> run(double t_end, double h) {
+    std::vector<double> trace;
     double t = 0.0;
     fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &t);
     const long steps = std::lround((t_end - t) / h);
@@ -97,7 +118,7 @@ class Fmu {
     for (long k = 1; k <= steps; ++k) {
       EXPECT_EQ(fmi2DoStep(c, t, t0 + k * h - t, fmi2True), fmi2OK) << log.all();
       t = t0 + k * h;
-      EXPECT_EQ(fmi2GetReal(c, refs.data(), refs.size(), values.data()), fmi2OK);
+      const std::vector<double> values = outputs();
       trace.push_back(t);
       trace.insert(trace.end(), values.begin(), values.end());
     }
@@ -270,30 +291,22 @@ TEST(FmuApi, StateRestoredOrDeserializedContinuesBitForBit) {
   ASSERT_EQ(fmi2SetFMUstate(fmu.c, state), fmi2OK) << fmu.log.all();
   EXPECT_EQ(fmu.run(0.3, 0.004), first);
 
-  size_t size = 0;
-  ASSERT_EQ(fmi2SerializedFMUstateSize(fmu.c, state, &size), fmi2OK);
-  std::vector<fmi2Byte> bytes(size);
-  ASSERT_EQ(fmi2SerializeFMUstate(fmu.c, state, bytes.data(), size), fmi2OK);
+  const std::vector<fmi2Byte> bytes = fmu.serialize(state);
   Fmu other("other");
-  fmi2FMUstate copy = nullptr;
-  ASSERT_EQ(fmi2DeSerializeFMUstate(other.c, bytes.data(), size, &copy), fmi2OK);
-  ASSERT_EQ(fmi2SetFMUstate(other.c, copy), fmi2OK) << other.log.all();
+  ASSERT_EQ(other.restore(bytes), fmi2OK) << other.log.all();
   EXPECT_EQ(other.run(0.3, 0.004), first);
 
   // A damaged state is refused, and the instance keeps its own.
   std::vector<fmi2Byte> damaged(bytes.begin(), bytes.begin() + bytes.size() / 2);
-  fmi2FMUstate half = nullptr;
-  EXPECT_EQ(fmi2DeSerializeFMUstate(other.c, damaged.data(), damaged.size(), &half), fmi2OK);
-  EXPECT_EQ(fmi2SetFMUstate(other.c, half), fmi2Error);
+  EXPECT_EQ(other.restore(damaged), fmi2Error);  // deserialized, refused by fmi2SetFMUstate
   EXPECT_TRUE(other.logged("truncated")) << other.log.all();
   damaged[0] = 'X';
   fmi2FMUstate wrong = nullptr;
   EXPECT_EQ(fmi2DeSerializeFMUstate(other.c, damaged.data(), damaged.size(), &wrong), fmi2Error);
+  EXPECT_EQ(wrong, nullptr);
   double t = 0.0;
   fmi2GetRealStatus(other.c, fmi2LastSuccessfulTime, &t);
   EXPECT_NEAR(t, 0.3, 1e-12);
-  for (fmi2FMUstate* s : {&half}) EXPECT_EQ(fmi2FreeFMUstate(other.c, s), fmi2OK);
-  EXPECT_EQ(fmi2FreeFMUstate(other.c, &copy), fmi2OK);
   EXPECT_EQ(fmi2FreeFMUstate(fmu.c, &state), fmi2OK);
   EXPECT_EQ(state, nullptr);
 }
@@ -303,38 +316,17 @@ TEST(FmuApi, StateRestoredOrDeserializedContinuesBitForBit) {
 TEST(FmuApi, OutputsRightAfterRestoreAreTheSavedInstants) {
   Fmu fmu;
   fmu.initialize(true);
-  fmu.run(0.1, 0.01);
-  const std::vector<double> at_saved = fmu.run(0.11, 0.01);  // the outputs at t = 0.11
+  fmu.run(0.11, 0.01);
+  const std::vector<double> at_saved = fmu.outputs();  // t = 0.11, a control instant
   fmi2FMUstate state = nullptr;
   ASSERT_EQ(fmi2GetFMUstate(fmu.c, &state), fmi2OK);
   fmu.run(0.2, 0.01);
   ASSERT_EQ(fmi2SetFMUstate(fmu.c, state), fmi2OK);
-  const std::vector<double> restored = fmu.run(0.11, 0.01);  // no step: reads outputs only
-  ASSERT_TRUE(restored.empty());
-  std::vector<double> now;
-  for (std::size_t i = 0; i < variables().size(); ++i)
-    if (variables()[i].causality == vh::fmu::Causality::kOutput &&
-        variables()[i].type == vh::fmu::VariableType::kReal)
-      now.push_back(fmu.get(variables()[i].name));
-  ASSERT_EQ(now.size() + 1, at_saved.size());
-  for (std::size_t i = 0; i < now.size(); ++i) EXPECT_EQ(now[i], at_saved[i + 1]) << "output " << i;
+  EXPECT_EQ(fmu.outputs(), at_saved);
   // In a fresh instance, from the serialized state.
-  size_t size = 0;
-  ASSERT_EQ(fmi2SerializedFMUstateSize(fmu.c, state, &size), fmi2OK);
-  std::vector<fmi2Byte> bytes(size);
-  ASSERT_EQ(fmi2SerializeFMUstate(fmu.c, state, bytes.data(), size), fmi2OK);
   Fmu other("other");
-  fmi2FMUstate copy = nullptr;
-  ASSERT_EQ(fmi2DeSerializeFMUstate(other.c, bytes.data(), size, &copy), fmi2OK);
-  ASSERT_EQ(fmi2SetFMUstate(other.c, copy), fmi2OK);
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < variables().size(); ++i) {
-    if (variables()[i].causality == vh::fmu::Causality::kOutput &&
-        variables()[i].type == vh::fmu::VariableType::kReal) {
-      EXPECT_EQ(other.get(variables()[i].name), now[k++]) << variables()[i].name;
-    }
-  }
-  fmi2FreeFMUstate(other.c, &copy);
+  ASSERT_EQ(other.restore(fmu.serialize(state)), fmi2OK) << other.log.all();
+  EXPECT_EQ(other.outputs(), at_saved);
   fmi2FreeFMUstate(fmu.c, &state);
 }
 
@@ -347,25 +339,17 @@ TEST(FmuApi, DamagedStatesNeverCrash) {
   fmu.run(0.055, 0.005);
   fmi2FMUstate state = nullptr;
   ASSERT_EQ(fmi2GetFMUstate(fmu.c, &state), fmi2OK);
-  size_t size = 0;
-  ASSERT_EQ(fmi2SerializedFMUstateSize(fmu.c, state, &size), fmi2OK);
-  std::vector<fmi2Byte> bytes(size);
-  ASSERT_EQ(fmi2SerializeFMUstate(fmu.c, state, bytes.data(), size), fmi2OK);
+  const std::vector<fmi2Byte> bytes = fmu.serialize(state);
   int refused = 0, accepted = 0;
-  for (size_t at = 0; at < size; at += 97) {
+  for (size_t at = 0; at < bytes.size(); at += 97) {
     std::vector<fmi2Byte> damaged = bytes;
     damaged[at] = static_cast<fmi2Byte>(damaged[at] ^ 0x5a);
-    fmi2FMUstate copy = nullptr;
-    if (fmi2DeSerializeFMUstate(fmu.c, damaged.data(), damaged.size(), &copy) != fmi2OK) {
-      ++refused;
-      continue;
-    }
-    (fmi2SetFMUstate(fmu.c, copy) == fmi2OK ? accepted : refused)++;
-    fmi2FreeFMUstate(fmu.c, &copy);
+    (fmu.restore(damaged) == fmi2OK ? accepted : refused)++;
     ASSERT_EQ(fmi2SetFMUstate(fmu.c, state), fmi2OK) << fmu.log.all();
   }
   EXPECT_GT(refused, 0);
-  EXPECT_EQ(fmu.run(0.06, 0.005).size() > 0, true);
+  EXPECT_GT(accepted, 0);  // damaged numbers that still make a valid state
+  EXPECT_EQ(fmu.run(0.06, 0.005).size(), 1 + fmu.outputs().size());  // and it steps on
   fmi2FreeFMUstate(fmu.c, &state);
 }
 

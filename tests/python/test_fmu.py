@@ -46,9 +46,12 @@ SCENARIO_DURATION = 10.0  # s, all three scenarios in full
 OUTPUT_INTERVAL = 0.01
 SLIP_LIMIT = 5e-3  # m
 FORCE_RATIO_LIMIT = 1.0 / 3.0
-COM_TOLERANCE_CPP = 1e-6  # m, FMU vs C++ runner
-FORCE_RTOL_CPP = 1e-3  # relative, FMU vs C++ runner
-SWEEP_TOLERANCE = 1e-9  # m
+# FMU vs C++ runner: the same core and the same CVODE steps, so the only difference is the
+# runner CSV's 10 significant digits (measured: 5e-11 m, 4.9e-10 relative).
+COM_TOLERANCE_CPP = 1e-9  # m
+FORCE_RTOL_CPP = 1e-8  # relative
+# CVODE's steps do not depend on the communication points: the same bits for every step size.
+SWEEP_TOLERANCE = 0.0  # m
 FORCE_COLUMNS = ["force.lhand.norm", "force.rhand.norm", "force.com.norm"] + [
     f"contact.fn[{i}]" for i in range(1, 9)]
 FMI2_FUNCTIONS = (
