@@ -1,0 +1,293 @@
+// FMU states: get (new or overwriting one this instance returned), set (and then the outputs
+// must be those of the saved instant, bit for bit), free (also a NULL state), the serialized
+// size, serialize (buffers too small, too large, NULL) and deserialize intact bytes, or bytes
+// truncated, bit-flipped, overwritten, extended, or random.
+#include <cstring>
+
+#include "session.hpp"
+#include "values.hpp"
+
+namespace vh::fuzz {
+
+namespace {
+
+constexpr std::size_t kMostStates = 4, kMostBytes = 4;
+
+}  // namespace
+
+void Session::opGetFMUstate(Instance& i) {
+  const double r = prng_.unit();
+  const bool null_pointer = r < 0.06;
+  const bool overwrite =
+      !null_pointer && !i.states.empty() && (r < 0.2 || i.states.size() >= kMostStates);
+  const std::size_t which = overwrite ? prng_.below(i.states.size()) : 0;
+  fmi2FMUstate state = overwrite ? i.states[which].state : nullptr;
+  const long before = i.sink->messages;
+  calling(Fn::kGetFMUstate);
+  const fmi2Status s = ctx_.fmi.GetFMUstate(i.c, null_pointer ? nullptr : &state);
+  const std::string call = std::string("fmi2GetFMUstate(") +
+                           (null_pointer ? "NULL"
+                            : overwrite  ? "&saved"
+                                         : "&(NULL)") +
+                           ")";
+  check(&i, Fn::kGetFMUstate, call, s, null_pointer ? bit(fmi2Error) : bit(fmi2OK),
+        null_pointer ? "NULL argument" : "allowed in every state", before);
+  if (s != fmi2OK || null_pointer) return;
+  if (state == nullptr) {
+    mismatch(&i, Fn::kGetFMUstate, "fmi2OK and a NULL state", call);
+    return;
+  }
+  StateRecord record;
+  record.state = state;
+  record.known = i.m.known;
+  record.snapshot = i.m;
+  record.error_log_on = i.error_log_on;
+  record.warning_log_on = i.warning_log_on;
+  record.fingerprint = fingerprint(i);
+  if (overwrite)
+    i.states[which] = std::move(record);
+  else
+    i.states.push_back(std::move(record));
+}
+
+void Session::opSetFMUstate(Instance& i) {
+  if (i.states.empty() || prng_.chance(0.04)) {
+    const long before = i.sink->messages;
+    calling(Fn::kSetFMUstate);
+    const fmi2Status s = ctx_.fmi.SetFMUstate(i.c, nullptr);
+    check(&i, Fn::kSetFMUstate, "fmi2SetFMUstate(NULL)", s, bit(fmi2Error), "NULL state", before);
+    return;
+  }
+  const StateRecord& record = i.states[prng_.below(i.states.size())];
+  const InstanceModel& saved = record.snapshot;
+  // A state saved before initialization builds its simulation when restored: it may be refused
+  // if the body may not build.
+  const bool may_refuse =
+      !record.known || (saved.body_uncertain && (saved.phase == Phase::kInstantiated ||
+                                                 saved.phase == Phase::kInitialization));
+  const std::string call = std::string("fmi2SetFMUstate(") +
+                           (record.known ? "a saved state" : "a damaged state") + ", saved in " +
+                           phaseName(saved.phase) + " at t = " + formatReal(saved.time) + ")";
+  const long before = i.sink->messages;
+  calling(Fn::kSetFMUstate, call);
+  const fmi2Status s = ctx_.fmi.SetFMUstate(i.c, record.state);
+  check(&i, Fn::kSetFMUstate, call, s, may_refuse ? bit(fmi2OK) | bit(fmi2Error) : bit(fmi2OK),
+        record.known ? "a state of this instance" : "damaged bytes", before);
+  if (s == fmi2Error && record.known && !may_refuse) buildRefused(i, call);
+  // Refused as it may be: if the FMU moved nonetheless, the next mismatch says after what.
+  if (s == fmi2Error && may_refuse) i.suspect = "a refused fmi2SetFMUstate";
+  if (s != fmi2OK) return;
+  if (!record.known) {
+    i.m.known = false;
+    i.logging_known = false;
+    double t = 0.0;  // carry on from wherever the damaged state put the instance
+    calling(Fn::kGetRealStatus);
+    const fmi2Status ts = ctx_.fmi.GetRealStatus(i.c, fmi2LastSuccessfulTime, &t);
+    trace(&i, "fmi2GetRealStatus(fmi2LastSuccessfulTime) [time after a damaged state]", ts);
+    if (ts == fmi2OK && std::isfinite(t)) i.m.time = t;
+    return;
+  }
+  i.m = saved;
+  if (record.error_log_on != i.error_log_on || record.warning_log_on != i.warning_log_on)
+    i.logging_known = false;  // a state may or may not hold the logging switches
+  const Fingerprint expected = record.fingerprint;
+  compareFingerprint(i, expected, call);
+}
+
+void Session::opFreeFMUstate(Instance& i) {
+  const double r = prng_.unit();
+  if (r < 0.6 && !i.states.empty()) {
+    const std::size_t which = prng_.below(i.states.size());
+    fmi2FMUstate state = i.states[which].state;
+    const long before = i.sink->messages;
+    calling(Fn::kFreeFMUstate);
+    const fmi2Status s = ctx_.fmi.FreeFMUstate(i.c, &state);
+    check(&i, Fn::kFreeFMUstate, "fmi2FreeFMUstate(&saved)", s, bit(fmi2OK),
+          "a state of this instance", before);
+    if (s != fmi2OK) return;  // still allocated: kept, freed at the end
+    if (state != nullptr)
+      mismatch(&i, Fn::kFreeFMUstate, "the state pointer is not set to NULL",
+               "fmi2FreeFMUstate(&saved)");
+    i.states.erase(i.states.begin() + static_cast<long>(which));
+    return;
+  }
+  // The standard: "If a null pointer is provided, the call is ignored." A NULL state is
+  // ignored (a second free of a freed state is this: the first set it to NULL); a NULL pointer
+  // to a state is refused or ignored.
+  const bool null_pointer = r > 0.85;
+  fmi2FMUstate state = nullptr;
+  const long before = i.sink->messages;
+  calling(Fn::kFreeFMUstate);
+  const fmi2Status s = ctx_.fmi.FreeFMUstate(i.c, null_pointer ? nullptr : &state);
+  check(&i, Fn::kFreeFMUstate,
+        null_pointer ? "fmi2FreeFMUstate(NULL)" : "fmi2FreeFMUstate(&(NULL state))", s,
+        null_pointer ? bit(fmi2OK) | bit(fmi2Error) : bit(fmi2OK), "a null pointer is ignored",
+        before);
+}
+
+void Session::opSerializedSize(Instance& i) {
+  const bool null_state = i.states.empty() || prng_.chance(0.05);
+  const bool null_size = prng_.chance(0.05);
+  size_t size = 0;
+  fmi2FMUstate state = null_state ? nullptr : i.states[prng_.below(i.states.size())].state;
+  const long before = i.sink->messages;
+  calling(Fn::kSerializedFMUstateSize);
+  const fmi2Status s = ctx_.fmi.SerializedFMUstateSize(i.c, state, null_size ? nullptr : &size);
+  const std::string call = std::string("fmi2SerializedFMUstateSize(") +
+                           (null_state ? "NULL" : "saved") + (null_size ? ", NULL)" : ", &size)");
+  check(&i, Fn::kSerializedFMUstateSize, call, s,
+        null_state || null_size ? bit(fmi2Error) : bit(fmi2OK),
+        null_state || null_size ? "NULL argument" : "a state of this instance", before);
+  if (s == fmi2OK && !null_size && (size == 0 || size > (1u << 30)))
+    mismatch(&i, Fn::kSerializedFMUstateSize, "an implausible size",
+             call + " = " + std::to_string(size));
+}
+
+void Session::opSerialize(Instance& i) {
+  if (i.states.empty()) {
+    std::vector<fmi2Byte> buffer(16);
+    const long before = i.sink->messages;
+    calling(Fn::kSerializeFMUstate);
+    const fmi2Status s = ctx_.fmi.SerializeFMUstate(i.c, nullptr, buffer.data(), buffer.size());
+    check(&i, Fn::kSerializeFMUstate, "fmi2SerializeFMUstate(NULL, buffer, 16)", s, bit(fmi2Error),
+          "NULL state", before);
+    return;
+  }
+  const StateRecord& record = i.states[prng_.below(i.states.size())];
+  size_t size = 0;
+  long before = i.sink->messages;
+  calling(Fn::kSerializedFMUstateSize);
+  fmi2Status s = ctx_.fmi.SerializedFMUstateSize(i.c, record.state, &size);
+  check(&i, Fn::kSerializedFMUstateSize, "fmi2SerializedFMUstateSize(saved, &size)", s, bit(fmi2OK),
+        "a state of this instance", before);
+  if (s != fmi2OK || size == 0 || size > (1u << 30)) return;
+  const double r = prng_.unit();
+  std::size_t given = size;
+  bool null_buffer = false;
+  if (r < 0.08)
+    given = size + 1 + prng_.below(100);
+  else if (r < 0.18)
+    given = prng_.pick(std::vector<std::size_t>{size - 1, size / 2, 0});
+  else if (r < 0.22)
+    null_buffer = true;
+  std::vector<fmi2Byte> buffer(std::max<std::size_t>(given, 1), 0x55);
+  const bool valid = !null_buffer && given >= size;
+  before = i.sink->messages;
+  calling(Fn::kSerializeFMUstate);
+  s = ctx_.fmi.SerializeFMUstate(i.c, record.state, null_buffer ? nullptr : buffer.data(), given);
+  const std::string call = "fmi2SerializeFMUstate(saved, " +
+                           std::string(null_buffer ? "NULL" : "buffer") + ", " +
+                           std::to_string(given) + " of " + std::to_string(size) + " bytes)";
+  check(&i, Fn::kSerializeFMUstate, call, s, valid ? bit(fmi2OK) : bit(fmi2Error),
+        valid         ? "buffer large enough"
+        : null_buffer ? "NULL buffer"
+                      : "buffer too small",
+        before);
+  if (s != fmi2OK || !valid) return;
+  BytesRecord bytes;
+  bytes.bytes.assign(buffer.begin(), buffer.begin() + static_cast<long>(size));
+  bytes.known = record.known;
+  bytes.snapshot = record.snapshot;
+  bytes.fingerprint = record.fingerprint;
+  bytes.error_log_on = record.error_log_on;
+  bytes.warning_log_on = record.warning_log_on;
+  if (bytes_.size() >= kMostBytes) bytes_.erase(bytes_.begin());
+  bytes_.push_back(std::move(bytes));
+}
+
+void Session::opDeSerialize(Instance& i) {
+  const BytesRecord* source = bytes_.empty() || prng_.chance(0.1) ? nullptr : &prng_.pick(bytes_);
+  std::vector<fmi2Byte> data;
+  std::string damage = "intact";
+  if (source != nullptr) data = source->bytes;
+  const double r = prng_.unit();
+  if (source == nullptr || r < 0.04) {
+    data.resize(prng_.below(2048));
+    for (fmi2Byte& b : data) b = static_cast<fmi2Byte>(prng_.below(256));
+    damage = "random";
+  } else if (r < 0.50) {
+    // intact
+  } else if (r < 0.62) {
+    data.resize(prng_.below(data.size()));
+    damage = "truncated";
+  } else if (r < 0.80) {
+    const int flips = static_cast<int>(prng_.between(1, 8));
+    for (int k = 0; k < flips; ++k)
+      data[prng_.below(data.size())] ^= static_cast<fmi2Byte>(1 << prng_.below(8));
+    damage = "bit-flipped";
+  } else if (r < 0.86) {
+    const std::size_t at = prng_.below(data.size());
+    for (std::size_t k = at; k < data.size() && k < at + 1 + prng_.below(64); ++k)
+      data[k] = static_cast<fmi2Byte>(prng_.below(256));
+    damage = "overwritten";
+  } else if (r < 0.92) {
+    for (long k = prng_.between(1, 64); k > 0; --k)
+      data.push_back(static_cast<fmi2Byte>(prng_.below(256)));
+    damage = "extended";
+  } else if (r < 0.96) {
+    data.clear();
+    damage = "empty";
+  } else {
+    damage = "NULL";
+  }
+  const bool null_bytes = damage == "NULL";
+  const bool intact = damage == "intact";
+  const double t = prng_.unit();
+  const bool null_pointer = t < 0.04;
+  const bool overwrite =
+      !null_pointer && !i.states.empty() && (t < 0.18 || i.states.size() >= kMostStates);
+  const std::size_t which = overwrite ? prng_.below(i.states.size()) : 0;
+  fmi2FMUstate state = overwrite ? i.states[which].state : nullptr;
+  const fmi2FMUstate before_state = state;
+  fmi2Byte one = 0;
+  const long before = i.sink->messages;
+  calling(Fn::kDeSerializeFMUstate);
+  const fmi2Status s =
+      ctx_.fmi.DeSerializeFMUstate(i.c,
+                                   null_bytes     ? nullptr
+                                   : data.empty() ? &one
+                                                  : data.data(),
+                                   null_bytes ? 16 : data.size(), null_pointer ? nullptr : &state);
+  const std::string call = "fmi2DeSerializeFMUstate(" + damage + " bytes, " +
+                           std::to_string(null_bytes ? 16 : data.size()) + ", " +
+                           (null_pointer ? "NULL"
+                            : overwrite  ? "&saved"
+                                         : "&(NULL)") +
+                           ")";
+  unsigned expected = intact && source->known ? bit(fmi2OK) : bit(fmi2OK) | bit(fmi2Error);
+  std::string rule = intact ? "intact bytes" : "damaged bytes";
+  if (null_bytes || null_pointer) expected = bit(fmi2Error), rule = "NULL argument";
+  check(&i, Fn::kDeSerializeFMUstate, call, s, expected, rule, before);
+  if (null_pointer) return;
+  if (s != fmi2OK) {
+    if (state != before_state) {
+      mismatch(&i, Fn::kDeSerializeFMUstate, "refused, but the state pointer changed", call);
+      if (state != nullptr && !overwrite) {  // keep it, so that it is freed
+        StateRecord record;
+        record.state = state;
+        record.known = false;
+        i.states.push_back(std::move(record));
+      }
+    }
+    return;
+  }
+  if (state == nullptr) {
+    mismatch(&i, Fn::kDeSerializeFMUstate, "fmi2OK and a NULL state", call);
+    return;
+  }
+  StateRecord record;
+  record.state = state;
+  record.known = intact && source != nullptr && source->known;
+  if (source != nullptr) {
+    record.snapshot = source->snapshot;
+    record.fingerprint = source->fingerprint;
+    record.error_log_on = source->error_log_on;
+    record.warning_log_on = source->warning_log_on;
+  }
+  if (overwrite)
+    i.states[which] = std::move(record);
+  else
+    i.states.push_back(std::move(record));
+}
+
+}  // namespace vh::fuzz
