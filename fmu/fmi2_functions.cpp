@@ -12,28 +12,55 @@ namespace {
 
 using vh::fmu::Instance;
 
-// fmuResourceLocation is a URI; a local file one ("file:///path" or "file:/path") gives a path.
-bool resourceDirectory(const char* uri, std::string& directory) {
-  if (uri == nullptr) return false;
+int hexDigit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+// fmuResourceLocation is a URI; a local file one ("file:///path" or "file:/path") gives a path,
+// percent-decoded (RFC 3986). Empty if it is one; else why not.
+std::string resourceDirectory(const char* uri, std::string& directory) {
+  if (uri == nullptr) return "fmuResourceLocation is NULL";
   std::string text = uri;
   if (text.rfind("file://", 0) == 0)
     text = text.substr(7);
   else if (text.rfind("file:", 0) == 0)
     text = text.substr(5);
   else
-    return false;
-  std::string decoded;  // percent-decoding (spaces and the like)
+    return "fmuResourceLocation is not a file URI (file:///...)";
+  if (text.empty() || text[0] != '/')
+    return "fmuResourceLocation does not give an absolute path (file:///...)";
+  std::string decoded;
   for (std::size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '%' && i + 2 < text.size()) {
-      decoded += static_cast<char>(std::stoi(text.substr(i + 1, 2), nullptr, 16));
-      i += 2;
-    } else {
+    if (text[i] != '%') {
       decoded += text[i];
+      continue;
     }
+    const int high = i + 2 < text.size() ? hexDigit(text[i + 1]) : -1;
+    const int low = high >= 0 ? hexDigit(text[i + 2]) : -1;
+    if (high < 0 || low < 0)
+      return "fmuResourceLocation has a '%' at character " + std::to_string(i + 1) +
+             " not followed by two hexadecimal digits";
+    if (high == 0 && low == 0)
+      return "fmuResourceLocation encodes a NUL character (%00), which no path can hold";
+    decoded += static_cast<char>(high * 16 + low);
+    i += 2;
   }
   while (decoded.size() > 1 && decoded.back() == '/') decoded.pop_back();
   directory = decoded;
-  return true;
+  return "";
+}
+
+// An enum argument as the int a C caller passed: any int may arrive, and C++ gives a value
+// outside the enumerators no meaning, so the bits are read, not the enum.
+template <class Enum>
+int enumBits(const Enum& value) {
+  static_assert(sizeof(Enum) == sizeof(int), "FMI enums are ints");
+  int bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  return bits;
 }
 
 template <class Call>
@@ -48,6 +75,8 @@ fmi2Status guarded(fmi2Component c, const char* function, Call&& call) {
     return fmi2Fatal;
   } catch (const std::exception& e) {
     return instance.refuse(std::string(function) + ": " + e.what());
+  } catch (...) {
+    return instance.refuse(std::string(function) + ": unexpected failure");
   }
 }
 
@@ -61,6 +90,40 @@ void logWithoutInstance(const fmi2CallbackFunctions* functions, fmi2String name,
   }
   functions->logger(functions->componentEnvironment, name ? name : "", fmi2Error, "logStatusError",
                     escaped.c_str());
+}
+
+// fmi2Instantiate's checks and the instance; throws only what building the instance throws.
+fmi2Component instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
+                          fmi2String fmuResourceLocation, const fmi2CallbackFunctions* functions,
+                          fmi2Boolean loggingOn) {
+  const std::string name = instanceName ? instanceName : "";
+  if (name.empty()) {
+    logWithoutInstance(functions, instanceName, "fmi2Instantiate: instanceName is empty");
+    return nullptr;
+  }
+  if (enumBits(fmuType) != fmi2CoSimulation) {
+    logWithoutInstance(functions, instanceName,
+                       "fmi2Instantiate: fmuType = " + std::to_string(enumBits(fmuType)) +
+                           ": this FMU is for co-simulation only (fmi2CoSimulation = 1)");
+    return nullptr;
+  }
+  const std::string guid = vh::fmu::interfaceGuid();
+  if (fmuGUID == nullptr || guid != fmuGUID) {
+    logWithoutInstance(functions, instanceName,
+                       std::string("fmi2Instantiate: GUID '") + (fmuGUID ? fmuGUID : "NULL") +
+                           "' does not match this binary's " + guid);
+    return nullptr;
+  }
+  std::string directory;
+  const std::string problem = resourceDirectory(fmuResourceLocation, directory);
+  if (!problem.empty()) {
+    logWithoutInstance(functions, instanceName,
+                       "fmi2Instantiate: fmuResourceLocation '" +
+                           std::string(fmuResourceLocation ? fmuResourceLocation : "NULL") +
+                           "': " + problem);
+    return nullptr;
+  }
+  return new Instance(name, directory, *functions, loggingOn == fmi2True);
 }
 
 }  // namespace
@@ -78,39 +141,16 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
                               fmi2String fmuResourceLocation,
                               const fmi2CallbackFunctions* functions, fmi2Boolean,
                               fmi2Boolean loggingOn) {
-  const std::string name = instanceName ? instanceName : "";
-  if (functions == nullptr) return nullptr;
-  if (name.empty()) {
-    logWithoutInstance(functions, instanceName, "fmi2Instantiate: instanceName is empty");
-    return nullptr;
-  }
-  if (fmuType != fmi2CoSimulation) {
-    logWithoutInstance(functions, instanceName,
-                       "fmi2Instantiate: fmuType = " + std::to_string(fmuType) +
-                           ": this FMU is for co-simulation only (fmi2CoSimulation = 1)");
-    return nullptr;
-  }
-  const std::string guid = vh::fmu::interfaceGuid();
-  if (fmuGUID == nullptr || guid != fmuGUID) {
-    logWithoutInstance(functions, instanceName,
-                       std::string("fmi2Instantiate: GUID '") + (fmuGUID ? fmuGUID : "NULL") +
-                           "' does not match this binary's " + guid);
-    return nullptr;
-  }
-  std::string directory;
-  if (!resourceDirectory(fmuResourceLocation, directory)) {
-    logWithoutInstance(functions, instanceName,
-                       std::string("fmi2Instantiate: fmuResourceLocation '") +
-                           (fmuResourceLocation ? fmuResourceLocation : "NULL") +
-                           "' is not a file URI (file:///...)");
-    return nullptr;
-  }
+  if (functions == nullptr) return nullptr;  // no logger to say why
+  // No exception may cross the C interface: a master would abort.
   try {
-    return new Instance(name, directory, *functions, loggingOn == fmi2True);
+    return instantiate(instanceName, fmuType, fmuGUID, fmuResourceLocation, functions, loggingOn);
   } catch (const std::exception& e) {
     logWithoutInstance(functions, instanceName, std::string("fmi2Instantiate: ") + e.what());
-    return nullptr;
+  } catch (...) {
+    logWithoutInstance(functions, instanceName, "fmi2Instantiate: unexpected failure");
   }
+  return nullptr;
 }
 
 void fmi2FreeInstance(fmi2Component c) {
@@ -293,28 +333,27 @@ fmi2Status fmi2CancelStep(fmi2Component c) {
 }
 
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status* value) {
-  return guarded(c, "fmi2GetStatus", [&](Instance& i) { return i.getStatus(s, value); });
+  return guarded(c, "fmi2GetStatus", [&](Instance& i) { return i.getStatus(enumBits(s), value); });
 }
 
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real* value) {
-  return guarded(c, "fmi2GetRealStatus", [&](Instance& i) { return i.getRealStatus(s, value); });
+  return guarded(c, "fmi2GetRealStatus",
+                 [&](Instance& i) { return i.getRealStatus(enumBits(s), value); });
 }
 
-fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind, fmi2Integer*) {
-  return guarded(c, "fmi2GetIntegerStatus", [](Instance& i) {
-    return i.unsupported("fmi2GetIntegerStatus", "no Integer status kind is defined");
-  });
+fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer* value) {
+  return guarded(c, "fmi2GetIntegerStatus",
+                 [&](Instance& i) { return i.getIntegerStatus(enumBits(s), value); });
 }
 
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean* value) {
   return guarded(c, "fmi2GetBooleanStatus",
-                 [&](Instance& i) { return i.getBooleanStatus(s, value); });
+                 [&](Instance& i) { return i.getBooleanStatus(enumBits(s), value); });
 }
 
-fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind, fmi2String*) {
-  return guarded(c, "fmi2GetStringStatus", [](Instance& i) {
-    return i.unsupported("fmi2GetStringStatus", "fmi2DoStep never returns fmi2Pending");
-  });
+fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String* value) {
+  return guarded(c, "fmi2GetStringStatus",
+                 [&](Instance& i) { return i.getStringStatus(enumBits(s), value); });
 }
 
 }  // extern "C"

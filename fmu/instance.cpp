@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 
 #include "multibody/model_error.hpp"
+#include "multibody/urdf_file.hpp"
 
 namespace vh::fmu {
 namespace {
@@ -51,6 +51,15 @@ bool sameFixedSettings(const CoSimulationSettings& a, const CoSimulationSettings
 struct StateBlob {
   std::vector<std::uint8_t> bytes;
 };
+
+// Serialized states end in a 64-bit FNV-1a checksum of the snapshot, little-endian, so that a
+// truncated or damaged copy is refused as such at fmi2DeSerializeFMUstate.
+constexpr std::size_t kChecksumBytes = 8;
+std::uint64_t stateChecksum(const std::uint8_t* bytes, std::size_t size) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (std::size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+  return h;
+}
 
 }  // namespace
 
@@ -102,7 +111,7 @@ bool Instance::allowed(const char* function, unsigned phases) const {
 }
 
 double Instance::time() const {
-  return start_time_ + (simulation_ ? simulation_->time() : 0.0);
+  return communication_time_;
 }
 
 fmi2Status Instance::setDebugLogging(bool logging_on, size_t count, const fmi2String categories[]) {
@@ -147,15 +156,20 @@ fmi2Status Instance::setupExperiment(bool tolerance_defined, double tolerance, d
   start_time_ = start_time;
   stop_time_defined_ = stop_time_defined;
   stop_time_ = stop_time;
-  last_successful_time_ = start_time;
+  last_successful_time_ = communication_time_ = start_time;
   return fmi2OK;
 }
 
-void Instance::ensureSimulation() {
+CoSimulationSettings Instance::wantedSettings() const {
   CoSimulationSettings wanted = values_.settings;
   wanted.urdf_path = values_.urdf.empty() ? defaults_.settings.urdf_path : values_.urdf;
   wanted.control.friction = wanted.plant.contact.friction;
   wanted.control.qp_engine = static_cast<QpEngine>(values_.qp_solver);  // checked when set
+  return wanted;
+}
+
+void Instance::ensureSimulation() {
+  const CoSimulationSettings wanted = wantedSettings();
   if (!simulation_ || !sameFixedSettings(simulation_->settings(), wanted)) {
     simulation_.reset();
     auto built = std::make_unique<CoSimulation>(wanted);
@@ -217,7 +231,7 @@ fmi2Status Instance::reset() {
   assigned_.assign(assigned_.size(), false);
   start_time_ = 0.0;
   stop_time_defined_ = false;
-  last_successful_time_ = 0.0;
+  last_successful_time_ = communication_time_ = 0.0;
   terminated_ = false;
   phase_ = kInstantiated;
   try {
@@ -316,14 +330,15 @@ fmi2Status Instance::getBoolean(const fmi2ValueReference vr[], size_t n, fmi2Boo
 fmi2Status Instance::getString(const fmi2ValueReference vr[], size_t n, fmi2String value[]) {
   if (!allowed("fmi2GetString", kReadable)) return fmi2Error;
   if (n > 0 && (vr == nullptr || value == nullptr)) return refuse("fmi2GetString: NULL argument");
-  if (n > 1)
-    return refuse("fmi2GetString: this FMU has one String variable; asked for " +
-                  std::to_string(n) + " values at once");
+  for (size_t i = 0; i < n; ++i)
+    if (lookup(vr[i], VariableType::kString, "fmi2GetString") == nullptr) return fmi2Error;
+  // One copy per value asked for (the same variable may be asked twice); the pointers stay
+  // valid until the next call, as FMI 2.0 allows.
+  string_buffers_.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    const Variable* v = lookup(vr[i], VariableType::kString, "fmi2GetString");
-    if (v == nullptr) return fmi2Error;
-    string_buffer_ = v->string(values_);  // valid until the next call, as FMI allows
-    value[i] = string_buffer_.c_str();
+    const Variable& v = variables()[vr[i]];
+    string_buffers_[i] = v.string(values_);
+    value[i] = string_buffers_[i].c_str();
   }
   return fmi2OK;
 }
@@ -430,9 +445,9 @@ fmi2Status Instance::setString(const fmi2ValueReference vr[], size_t n, const fm
     if (v == nullptr || checkSettable(*v, "fmi2SetString", shown) != fmi2OK) return fmi2Error;
     if (value[i] == nullptr) return refuse("fmi2SetString: '" + v->name + "' = NULL");
     const std::string path = value[i];
-    if (!path.empty() && !std::ifstream(path).good())
-      return refuse("fmi2SetString: '" + v->name + "' = '" + path +
-                    "': no such file, or not readable");
+    const std::string problem = path.empty() ? std::string() : urdfFileProblem(path);
+    if (!problem.empty())
+      return refuse("fmi2SetString: '" + v->name + "' = '" + path + "': " + problem);
   }
   for (size_t i = 0; i < n; ++i) {
     const Variable& v = variables()[vr[i]];
@@ -452,6 +467,7 @@ void Instance::visitState(Archive& a, long long& phase, bool& running) {
   a("fmu.stop_time_defined", stop_time_defined_);
   a("fmu.stop_time", stop_time_);
   a("fmu.last_successful_time", last_successful_time_);
+  a("fmu.time", communication_time_);
   a("fmu.terminated", terminated_);
   const std::vector<Variable>& table = variables();
   for (std::size_t i = 0; i < table.size(); ++i) {
@@ -500,18 +516,38 @@ void Instance::restoreState(const std::uint8_t* bytes, size_t size) {
   if (std::find(std::begin(known), std::end(known), static_cast<unsigned>(phase)) ==
       std::end(known))
     throw SnapshotError("the state holds an unknown FMU phase " + std::to_string(phase));
+  const auto finite = [](double t) { return std::isfinite(t); };
+  if (!finite(start_time_) || !finite(communication_time_) || !finite(last_successful_time_) ||
+      (stop_time_defined_ && !(finite(stop_time_) && stop_time_ >= start_time_)) ||
+      communication_time_ < start_time_ || last_successful_time_ < start_time_ ||
+      last_successful_time_ > communication_time_)
+    throw SnapshotError("the state holds inconsistent times: startTime " +
+                        formatNumber(start_time_) + ", t " + formatNumber(communication_time_) +
+                        ", last successful " + formatNumber(last_successful_time_) +
+                        (stop_time_defined_ ? ", stopTime " + formatNumber(stop_time_) : ""));
   phase_ = static_cast<unsigned>(phase);
   if (running) {
     ensureSimulation();
     simulation_->restore(a);
-  } else {
+    const double lag = start_time_ + simulation_->time() - communication_time_;
+    if (!(std::fabs(lag) <= 1e-9 * std::max(1.0, std::fabs(communication_time_)) +
+                                1e-9 * simulation_->settings().control.period))
+      throw SnapshotError(
+          "the state's simulation is at t = " + formatNumber(start_time_ + simulation_->time()) +
+          ", the FMU at t = " + formatNumber(communication_time_));
+  } else if (simulation_ && sameFixedSettings(simulation_->settings(), wantedSettings())) {
     startSimulationOver();
+  } else {
+    // Built when first needed (initialization mode's outputs, fmi2ExitInitializationMode): a
+    // state saved before initialization or in the error state may hold settings that cannot
+    // build a simulation, and restoring it must not fail for that.
+    simulation_.reset();
   }
   a.expectEnd();
 }
 
 fmi2Status Instance::getState(fmi2FMUstate* state) {
-  if (!allowed("fmi2GetFMUstate", kAnyLive & ~kError)) return fmi2Error;
+  if (!allowed("fmi2GetFMUstate", kAnyLive)) return fmi2Error;
   if (state == nullptr) return refuse("fmi2GetFMUstate: FMUstate is NULL");
   StateBlob* blob = static_cast<StateBlob*>(*state);
   if (blob == nullptr) blob = new StateBlob;  // else overwrite the one the master passes back
@@ -555,7 +591,7 @@ fmi2Status Instance::serializedStateSize(fmi2FMUstate state, size_t* size) {
   if (!allowed("fmi2SerializedFMUstateSize", kAnyLive)) return fmi2Error;
   if (state == nullptr || size == nullptr)
     return refuse("fmi2SerializedFMUstateSize: NULL argument");
-  *size = static_cast<StateBlob*>(state)->bytes.size();
+  *size = static_cast<StateBlob*>(state)->bytes.size() + kChecksumBytes;
   return fmi2OK;
 }
 
@@ -563,18 +599,32 @@ fmi2Status Instance::serializeState(fmi2FMUstate state, fmi2Byte bytes[], size_t
   if (!allowed("fmi2SerializeFMUstate", kAnyLive)) return fmi2Error;
   if (state == nullptr || bytes == nullptr) return refuse("fmi2SerializeFMUstate: NULL argument");
   const StateBlob& blob = *static_cast<StateBlob*>(state);
-  if (size < blob.bytes.size())
+  const std::size_t needed = blob.bytes.size() + kChecksumBytes;
+  if (size < needed)
     return refuse("fmi2SerializeFMUstate: size = " + std::to_string(size) + ", the state needs " +
-                  std::to_string(blob.bytes.size()) + " bytes");
+                  std::to_string(needed) + " bytes");
   for (size_t i = 0; i < blob.bytes.size(); ++i) bytes[i] = static_cast<fmi2Byte>(blob.bytes[i]);
+  const std::uint64_t checksum = stateChecksum(blob.bytes.data(), blob.bytes.size());
+  for (std::size_t k = 0; k < kChecksumBytes; ++k)
+    bytes[blob.bytes.size() + k] = static_cast<fmi2Byte>((checksum >> (8 * k)) & 0xff);
   return fmi2OK;
 }
 
 fmi2Status Instance::deserializeState(const fmi2Byte bytes[], size_t size, fmi2FMUstate* state) {
   if (!allowed("fmi2DeSerializeFMUstate", kAnyLive)) return fmi2Error;
   if (bytes == nullptr || state == nullptr) return refuse("fmi2DeSerializeFMUstate: NULL argument");
-  std::vector<std::uint8_t> copy(size);
-  for (size_t i = 0; i < size; ++i) copy[i] = static_cast<std::uint8_t>(bytes[i]);
+  if (size < kChecksumBytes)
+    return refuse("fmi2DeSerializeFMUstate: size = " + std::to_string(size) +
+                  ": too short to be a state of this FMU");
+  std::vector<std::uint8_t> copy(size - kChecksumBytes);
+  for (size_t i = 0; i < copy.size(); ++i) copy[i] = static_cast<std::uint8_t>(bytes[i]);
+  std::uint64_t stored = 0;
+  for (std::size_t k = 0; k < kChecksumBytes; ++k)
+    stored |= static_cast<std::uint64_t>(static_cast<std::uint8_t>(bytes[copy.size() + k]))
+              << (8 * k);
+  if (stored != stateChecksum(copy.data(), copy.size()))
+    return refuse("fmi2DeSerializeFMUstate: the " + std::to_string(size) +
+                  " bytes fail their checksum: the state is truncated or damaged");
   try {
     SnapshotReader header(copy.data(), copy.size());  // magic and version, checked now
     std::string interface;
@@ -602,14 +652,24 @@ fmi2Status Instance::doStep(double communication_point, double step_size) {
     return refuse("fmi2DoStep: currentCommunicationPoint = " + formatNumber(communication_point) +
                   ", but the FMU is at t = " + formatNumber(now));
   const double end = communication_point + step_size;
+  // The communication point may differ from the FMU's time by rounding; the step must still
+  // end after it, and be resolvable at this time (1e-5 s is below a double's spacing at 1e11 s).
+  if (!(end > now))
+    return refuse("fmi2DoStep: the step from currentCommunicationPoint = " +
+                  formatNumber(communication_point) + " by communicationStepSize = " +
+                  formatNumber(step_size) + " ends at t = " + formatNumber(end) +
+                  ", not after the FMU's time " + formatNumber(now) +
+                  (end == communication_point ? " (the step is below the resolution of t)" : ""));
   if (stop_time_defined_ && end > stop_time_ + 1e-9 * std::max(1.0, std::fabs(stop_time_)))
     return refuse("fmi2DoStep: the step ends at t = " + formatNumber(end) +
                   ", after stopTime = " + formatNumber(stop_time_));
+  // The simulation's clock starts at 0 at startTime; it may end a step up to 1e-9 periods off
+  // `end` (it does not integrate slivers), while the FMU's time is the master's.
   const IntegrationStatus status = simulation_->advanceTo(end - start_time_);
-  last_successful_time_ = time();
   if (!status.ok) {
     phase_ = kStepFailed;
     terminated_ = true;
+    last_successful_time_ = communication_time_ = start_time_ + simulation_->time();
     log(fmi2Discard, LogCategory::kWarning,
         "fmi2DoStep: the integration failed at t = " + formatNumber(time()) + " (" +
             status.message +
@@ -617,37 +677,53 @@ fmi2Status Instance::doStep(double communication_point, double step_size) {
             formatNumber(time()) + " stand");
     return fmi2Discard;
   }
+  last_successful_time_ = communication_time_ = end;
   return fmi2OK;
 }
 
-fmi2Status Instance::getStatus(fmi2StatusKind kind, fmi2Status* value) {
+fmi2Status Instance::getStatus(int kind, fmi2Status* value) {
   if (!allowed("fmi2GetStatus", kStepComplete | kStepFailed | kTerminated)) return fmi2Error;
   if (value == nullptr) return refuse("fmi2GetStatus: value is NULL");
-  if (kind != fmi2DoStepStatus)
-    return refuse("fmi2GetStatus: status kind " + std::to_string(kind) +
-                  " is not provided (only fmi2DoStepStatus)");
+  if (kind != fmi2DoStepStatus) return notProvided("fmi2GetStatus", kind, "fmi2DoStepStatus");
   *value = phase_ == kStepFailed ? fmi2Discard : fmi2OK;
   return fmi2OK;
 }
 
-fmi2Status Instance::getRealStatus(fmi2StatusKind kind, fmi2Real* value) {
+fmi2Status Instance::getRealStatus(int kind, fmi2Real* value) {
   if (!allowed("fmi2GetRealStatus", kStepComplete | kStepFailed | kTerminated)) return fmi2Error;
   if (value == nullptr) return refuse("fmi2GetRealStatus: value is NULL");
   if (kind != fmi2LastSuccessfulTime)
-    return refuse("fmi2GetRealStatus: status kind " + std::to_string(kind) +
-                  " is not provided (only fmi2LastSuccessfulTime)");
+    return notProvided("fmi2GetRealStatus", kind, "fmi2LastSuccessfulTime");
   *value = last_successful_time_;
   return fmi2OK;
 }
 
-fmi2Status Instance::getBooleanStatus(fmi2StatusKind kind, fmi2Boolean* value) {
+fmi2Status Instance::getBooleanStatus(int kind, fmi2Boolean* value) {
   if (!allowed("fmi2GetBooleanStatus", kStepComplete | kStepFailed | kTerminated)) return fmi2Error;
   if (value == nullptr) return refuse("fmi2GetBooleanStatus: value is NULL");
-  if (kind != fmi2Terminated)
-    return refuse("fmi2GetBooleanStatus: status kind " + std::to_string(kind) +
-                  " is not provided (only fmi2Terminated)");
+  if (kind != fmi2Terminated) return notProvided("fmi2GetBooleanStatus", kind, "fmi2Terminated");
   *value = terminated_ ? fmi2True : fmi2False;
   return fmi2OK;
+}
+
+fmi2Status Instance::notProvided(const char* function, int kind, const char* provided) {
+  // FMI 2.0, 4.2.3: a status the slave cannot give is answered with fmi2Discard.
+  log(fmi2Discard, LogCategory::kWarning,
+      std::string(function) + ": status kind " + std::to_string(kind) + " is not provided" +
+          (provided[0] ? std::string(" (only ") + provided + ")" : std::string()));
+  return fmi2Discard;
+}
+
+fmi2Status Instance::getIntegerStatus(int kind, fmi2Integer* value) {
+  if (!allowed("fmi2GetIntegerStatus", kStepComplete | kStepFailed | kTerminated)) return fmi2Error;
+  if (value == nullptr) return refuse("fmi2GetIntegerStatus: value is NULL");
+  return notProvided("fmi2GetIntegerStatus", kind, "");
+}
+
+fmi2Status Instance::getStringStatus(int kind, fmi2String* value) {
+  if (!allowed("fmi2GetStringStatus", kStepComplete | kStepFailed | kTerminated)) return fmi2Error;
+  if (value == nullptr) return refuse("fmi2GetStringStatus: value is NULL");
+  return notProvided("fmi2GetStringStatus", kind, "");  // fmi2PendingStatus: never pending
 }
 
 fmi2Status Instance::unsupported(const char* function, const char* why) {

@@ -55,11 +55,15 @@ class Instance {
   fmi2Status deserializeState(const fmi2Byte bytes[], size_t size, fmi2FMUstate* state);
 
   fmi2Status doStep(double communication_point, double step_size);
-  fmi2Status getStatus(fmi2StatusKind kind, fmi2Status* value);
-  fmi2Status getRealStatus(fmi2StatusKind kind, fmi2Real* value);
-  fmi2Status getBooleanStatus(fmi2StatusKind kind, fmi2Boolean* value);
-  // The other status queries and every function this FMU does not provide.
+  fmi2Status getStatus(int kind, fmi2Status* value);
+  fmi2Status getRealStatus(int kind, fmi2Real* value);
+  fmi2Status getBooleanStatus(int kind, fmi2Boolean* value);
+  fmi2Status getIntegerStatus(int kind, fmi2Integer* value);
+  fmi2Status getStringStatus(int kind, fmi2String* value);
+  // Every function this FMU does not provide.
   fmi2Status unsupported(const char* function, const char* why);
+  // A status query of a kind this FMU does not provide: fmi2Discard, logged as a warning.
+  fmi2Status notProvided(const char* function, int kind, const char* provided);
 
   // Logs through the master's callback if the category is on (errors and warnings are on unless
   // switched off by fmi2SetDebugLogging). The message is formatted here: the callback gets no
@@ -74,6 +78,8 @@ class Instance {
   // The simulation for the current parameter values: rebuilt if a fixed one changed since it
   // was built, then given the tunable parameters and inputs. Throws ModelError & co.
   void ensureSimulation();
+  // The settings the current parameter values ask for.
+  CoSimulationSettings wantedSettings() const;
   // Outputs and calculated parameters need a simulation at the current time.
   bool readable(const Variable& v, const char* function);
   // `value`: the text of a value being set, for the message (empty when getting).
@@ -103,8 +109,9 @@ class Instance {
   bool stop_time_defined_ = false;
   double stop_time_ = 0.0;
   double last_successful_time_ = 0.0;
+  double communication_time_ = 0.0;  // the FMU's time: startTime, then each step's end
   bool terminated_ = false;  // the FMU cannot continue (fmi2Terminated), after a failed step
-  std::string string_buffer_;
+  std::vector<std::string> string_buffers_;  // what fmi2GetString last returned
 };
 
 }  // namespace vh::fmu

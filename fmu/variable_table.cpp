@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "multibody/urdf_file.hpp"
+
 namespace vh::fmu {
 namespace {
 
@@ -217,7 +219,9 @@ std::vector<Variable> buildTable() {
     urdf.causality = Causality::kParameter;
     urdf.variability = Variability::kFixed;
     urdf.string = [](F& f) -> std::string& { return f.urdf; };
-    urdf.description = "Path of the body's URDF; empty: the URDF in the FMU's resources";
+    urdf.description = "Path of the body's URDF, a readable regular file of at most " +
+                       std::to_string(kMaxUrdfBytes >> 20) +
+                       " MiB (no FIFO or device); empty: the URDF in the FMU's resources";
     b.table.push_back(urdf);
   }
 

@@ -2,6 +2,7 @@
 add_library(vh_model STATIC
   multibody/model.cpp
   multibody/data.cpp
+  multibody/urdf_file.cpp
   multibody/urdf_loader.cpp
   dynamics/kinematics.cpp
   dynamics/jacobians.cpp

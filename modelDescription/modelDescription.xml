@@ -152,7 +152,7 @@
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- 27 -->
-    <ScalarVariable name="model.urdf" valueReference="26" description="Path of the body's URDF; empty: the URDF in the FMU's resources" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="model.urdf" valueReference="26" description="Path of the body's URDF, a readable regular file of at most 16 MiB (no FIFO or device); empty: the URDF in the FMU's resources" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- 28 -->

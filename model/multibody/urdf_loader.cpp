@@ -1,10 +1,7 @@
 #include "multibody/urdf_loader.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -13,17 +10,10 @@
 #include <Eigen/Eigenvalues>
 
 #include "multibody/model_error.hpp"
+#include "multibody/urdf_file.hpp"
 
 namespace vh {
 namespace {
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError("cannot open URDF file '" + path + "': " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::string attribute(const TiXmlElement* e, const char* name) {
   const char* value = e->Attribute(name);
@@ -233,7 +223,7 @@ Eigen::VectorXd toVector(const std::vector<double>& x) {
 }  // namespace
 
 Model loadUrdfModel(const std::string& path) {
-  const std::string text = readFile(path);
+  const std::string text = readUrdfFile(path);
   checkStructure(path, text);
   const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(text);
   if (!urdf_model)

@@ -80,13 +80,15 @@ void CoSimulation::ensureControl() {
 IntegrationStatus CoSimulation::advanceTo(double t_end) {
   IntegrationStatus status;
   status.t_reached = time();
-  if (!std::isfinite(t_end) || t_end < time()) {
+  // Control instants are snapped to within `snap`, so the loop may already be up to that far
+  // past a t_end the caller computed (a step ending just before a control instant).
+  const double snap = 1e-9 * loop_.period();
+  if (!std::isfinite(t_end) || t_end < time() - snap) {
     status.ok = false;
     status.message =
         "cannot advance from t = " + std::to_string(time()) + " to t = " + std::to_string(t_end);
     return status;
   }
-  const double snap = 1e-9 * loop_.period();
   while (time() < t_end - snap) {
     ensureControl();
     const double end = loop_.periodEnd();

@@ -25,7 +25,8 @@ if(NOT VH_SANITIZE)
 endif()
 
 # The FMI functions with the FMU's own code, linked in (sanitizers cover them in that build).
-add_executable(vh_fmu_api_tests fmu_api_test.cpp ${CMAKE_SOURCE_DIR}/fmu/fmi2_functions.cpp)
+add_executable(vh_fmu_api_tests fmu_api_test.cpp fmu_robustness_test.cpp
+  ${CMAKE_SOURCE_DIR}/fmu/fmi2_functions.cpp)
 target_link_libraries(vh_fmu_api_tests PRIVATE vh_fmu_interface GTest::gtest_main)
 target_compile_definitions(vh_fmu_api_tests PRIVATE
   VH_URDF_DIRECTORY="${CMAKE_SOURCE_DIR}/model/urdf")

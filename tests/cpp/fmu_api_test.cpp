@@ -11,141 +11,15 @@
 #include <thread>
 #include <vector>
 
-#include "fmu/fmi2/fmi2_abi.h"
-#include "fmu/variable_table.hpp"
+#include "fmu_fixture.hpp"
 
 namespace {
 
 using vh::fmu::variables;
-
-struct Log {
-  std::vector<std::string> messages;
-  std::string all() const {
-    std::string text;
-    for (const std::string& m : messages) text += m + "\n";
-    return text;
-  }
-};
-
-void logger(fmi2ComponentEnvironment env, fmi2String, fmi2Status status, fmi2String category,
-            fmi2String message, ...) {
-  static_cast<Log*>(env)->messages.push_back(std::string(category) + " [" + std::to_string(status) +
-                                             "] " + message);
-}
-
-fmi2ValueReference vr(const std::string& name) {
-  const auto& table = variables();
-  for (std::size_t i = 0; i < table.size(); ++i)
-    if (table[i].name == name) return static_cast<fmi2ValueReference>(i);
-  ADD_FAILURE() << "no variable " << name;
-  return 0;
-}
-
-class Fmu {
- public:
-  explicit Fmu(const char* name = "vh") {
-    callbacks_ = new fmi2CallbackFunctions{logger, nullptr, nullptr, nullptr, &log};
-    const std::string uri = std::string("file://") + VH_URDF_DIRECTORY;
-    c = fmi2Instantiate(name, fmi2CoSimulation, vh::fmu::interfaceGuid().c_str(), uri.c_str(),
-                        callbacks_, fmi2False, fmi2False);
-  }
-  ~Fmu() {
-    fmi2FreeInstance(c);
-    delete callbacks_;
-  }
-  Fmu(const Fmu&) = delete;
-  Fmu& operator=(const Fmu&) = delete;
-
-  // With reach_front, the hands' targets 2 m ahead at shoulder height (S1), set in
-  // initialization mode from the calculated parameters.
-  void initialize(bool reach_front = false) {
-    ASSERT_EQ(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK) << log.all();
-    ASSERT_EQ(fmi2EnterInitializationMode(c), fmi2OK) << log.all();
-    if (reach_front) reachFront();
-    ASSERT_EQ(fmi2ExitInitializationMode(c), fmi2OK) << log.all();
-  }
-  fmi2Status set(const std::string& name, double value) {
-    const fmi2ValueReference r = vr(name);
-    return fmi2SetReal(c, &r, 1, &value);
-  }
-  fmi2Status setInteger(const std::string& name, int value) {
-    const fmi2ValueReference r = vr(name);
-    return fmi2SetInteger(c, &r, 1, &value);
-  }
-  int getInteger(const std::string& name) {
-    const fmi2ValueReference r = vr(name);
-    int value = -1;
-    EXPECT_EQ(fmi2GetInteger(c, &r, 1, &value), fmi2OK) << log.all();
-    return value;
-  }
-  double get(const std::string& name) {
-    const fmi2ValueReference r = vr(name);
-    double value = std::numeric_limits<double>::quiet_NaN();
-    EXPECT_EQ(fmi2GetReal(c, &r, 1, &value), fmi2OK) << log.all();
-    return value;
-  }
-  void reachFront() {
-    const double x = get("initial.com.x") + 2.0, z = get("model.shoulder_height");
-    ASSERT_EQ(set("target.lhand.x", x), fmi2OK);
-    ASSERT_EQ(set("target.rhand.x", x), fmi2OK);
-    ASSERT_EQ(set("target.lhand.z", z), fmi2OK);
-    ASSERT_EQ(set("target.rhand.z", z), fmi2OK);
-  }
-  // Every Real output now.
-  std::vector<double> outputs() {
-    std::vector<fmi2ValueReference> refs;
-    for (std::size_t i = 0; i < variables().size(); ++i)
-      if (variables()[i].causality == vh::fmu::Causality::kOutput &&
-          variables()[i].type == vh::fmu::VariableType::kReal)
-        refs.push_back(static_cast<fmi2ValueReference>(i));
-    std::vector<double> values(refs.size());
-    EXPECT_EQ(fmi2GetReal(c, refs.data(), refs.size(), values.data()), fmi2OK) << log.all();
-    return values;
-  }
-  // A state's bytes (fmi2SerializeFMUstate).
-  std::vector<fmi2Byte> serialize(fmi2FMUstate state) {
-    size_t size = 0;
-    EXPECT_EQ(fmi2SerializedFMUstateSize(c, state, &size), fmi2OK);
-    std::vector<fmi2Byte> bytes(size);
-    EXPECT_EQ(fmi2SerializeFMUstate(c, state, bytes.data(), size), fmi2OK);
-    return bytes;
-  }
-  // Deserializes the bytes and sets the state; fmi2OK if both were accepted.
-  fmi2Status restore(const std::vector<fmi2Byte>& bytes) {
-    fmi2FMUstate copy = nullptr;
-    fmi2Status status = fmi2DeSerializeFMUstate(c, bytes.data(), bytes.size(), &copy);
-    if (status == fmi2OK) status = fmi2SetFMUstate(c, copy);
-    if (copy != nullptr) fmi2FreeFMUstate(c, &copy);
-    return status;
-  }
-  // Steps of h from the current time to t_end; the time and every output Real after each step.
-  std::vector<double> run(double t_end, double h) {
-    std::vector<double> trace;
-    double t = 0.0;
-    fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &t);
-    const long steps = std::lround((t_end - t) / h);
-    const double t0 = t;
-    for (long k = 1; k <= steps; ++k) {
-      EXPECT_EQ(fmi2DoStep(c, t, t0 + k * h - t, fmi2True), fmi2OK) << log.all();
-      t = t0 + k * h;
-      const std::vector<double> values = outputs();
-      trace.push_back(t);
-      trace.insert(trace.end(), values.begin(), values.end());
-    }
-    return trace;
-  }
-  bool logged(const std::string& a, const std::string& b = "") const {
-    for (const std::string& m : log.messages)
-      if (m.find(a) != std::string::npos && m.find(b) != std::string::npos) return true;
-    return false;
-  }
-
-  Log log;
-  fmi2Component c = nullptr;
-
- private:
-  fmi2CallbackFunctions* callbacks_;
-};
+using vh::test::Fmu;
+using vh::test::Log;
+using vh::test::logger;
+using vh::test::vr;
 
 TEST(FmuApi, InstantiatesStandsAndTerminates) {
   Fmu fmu;
@@ -293,7 +167,7 @@ TEST(FmuApi, BadUrdfFailsInitializationWithItsPath) {
   const fmi2ValueReference urdf = vr("model.urdf");
   const fmi2String missing = "/nonexistent/body.urdf";
   EXPECT_EQ(fmi2SetString(fmu.c, &urdf, 1, &missing), fmi2Error);
-  EXPECT_TRUE(fmu.logged("/nonexistent/body.urdf", "no such file"));
+  EXPECT_TRUE(fmu.logged("/nonexistent/body.urdf", "No such file")) << fmu.log.all();
   // A file that exists but is not a URDF: initialization fails and says why.
   const std::string bad = std::string(VH_URDF_DIRECTORY) + "/build_urdf.py";
   const fmi2String bad_path = bad.c_str();
@@ -399,10 +273,22 @@ TEST(FmuApi, DamagedStatesNeverCrash) {
   fmi2FMUstate state = nullptr;
   ASSERT_EQ(fmi2GetFMUstate(fmu.c, &state), fmi2OK);
   const std::vector<fmi2Byte> bytes = fmu.serialize(state);
-  int refused = 0, accepted = 0;
-  for (size_t at = 0; at < bytes.size(); at += 97) {
+  // A flipped byte or a truncated copy fails the checksum.
+  for (size_t at = 0; at < bytes.size(); at += 397) {
     std::vector<fmi2Byte> damaged = bytes;
     damaged[at] = static_cast<fmi2Byte>(damaged[at] ^ 0x5a);
+    EXPECT_EQ(fmu.restore(damaged), fmi2Error);
+  }
+  EXPECT_TRUE(fmu.logged("fmi2DeSerializeFMUstate", "checksum")) << fmu.log.all();
+  const std::vector<fmi2Byte> truncated(bytes.begin(), bytes.begin() + bytes.size() / 2);
+  EXPECT_EQ(fmu.restore(truncated), fmi2Error);
+  // Behind the checksum, the reader still checks every field: damage made to pass it never
+  // crashes, and what it refuses leaves the instance as it was.
+  int refused = 0, accepted = 0;
+  for (size_t at = 0; at + 8 < bytes.size(); at += 97) {
+    std::vector<fmi2Byte> damaged = bytes;
+    damaged[at] = static_cast<fmi2Byte>(damaged[at] ^ 0x5a);
+    Fmu::reseal(damaged);
     (fmu.restore(damaged) == fmi2OK ? accepted : refused)++;
     ASSERT_EQ(fmi2SetFMUstate(fmu.c, state), fmi2OK) << fmu.log.all();
   }
