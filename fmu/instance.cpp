@@ -44,7 +44,8 @@ bool sameFixedSettings(const CoSimulationSettings& a, const CoSimulationSettings
          a.plant.body_contact_stiffness == b.plant.body_contact_stiffness &&
          a.plant.fall_duration == b.plant.fall_duration && a.control.period == b.control.period &&
          a.control.posture_frequency == b.control.posture_frequency &&
-         a.control.qp_engine == b.control.qp_engine && a.rtol == b.rtol && a.atol == b.atol;
+         a.control.qp_engine == b.control.qp_engine && a.rtol == b.rtol && a.atol == b.atol &&
+         a.max_steps == b.max_steps;
 }
 
 // The FMU state handed to the master: the serialized bytes (one format for both uses).
@@ -149,15 +150,26 @@ fmi2Status Instance::setupExperiment(bool tolerance_defined, double tolerance, d
   if (tolerance_defined && !(tolerance > 0.0 && tolerance < 1.0))
     return refuse("fmi2SetupExperiment: tolerance = " + formatNumber(tolerance) +
                   " is out of its range (0, 1)");
+  fmi2Status status = fmi2OK;
   if (tolerance_defined) {
-    values_.settings.rtol = tolerance;
-    log(fmi2OK, LogCategory::kEvents, "solver.rtol = " + formatNumber(tolerance) + " (tolerance)");
+    // The master's tolerance is a wish (OMSimulator always passes 1e-4): one outside what
+    // solver.rtol allows is clamped into it, and the master is told.
+    const Variable& rtol = variableNamed("solver.rtol");
+    const double used = std::clamp(tolerance, rtol.min, rtol.max);
+    if (used != tolerance) {
+      log(fmi2Warning, LogCategory::kWarning,
+          "fmi2SetupExperiment: tolerance = " + formatNumber(tolerance) + " is outside " +
+              rangeText(rtol) + ", solver.rtol's range; using " + formatNumber(used));
+      status = fmi2Warning;
+    }
+    values_.settings.rtol = used;
+    log(fmi2OK, LogCategory::kEvents, "solver.rtol = " + formatNumber(used) + " (tolerance)");
   }
   start_time_ = start_time;
   stop_time_defined_ = stop_time_defined;
   stop_time_ = stop_time;
   last_successful_time_ = communication_time_ = start_time;
-  return fmi2OK;
+  return status;
 }
 
 CoSimulationSettings Instance::wantedSettings() const {
@@ -670,9 +682,11 @@ fmi2Status Instance::doStep(double communication_point, double step_size) {
     phase_ = kStepFailed;
     terminated_ = true;
     last_successful_time_ = communication_time_ = start_time_ + simulation_->time();
+    const bool work_cap = status.message.rfind("CV_TOO_MUCH_WORK", 0) == 0;
     log(fmi2Discard, LogCategory::kWarning,
         "fmi2DoStep: the integration failed at t = " + formatNumber(time()) + " (" +
             status.message +
+            (work_cap ? "; solver.max_steps = " + std::to_string(values_.settings.max_steps) : "") +
             "); the step is discarded and the FMU cannot continue: the results up to t = " +
             formatNumber(time()) + " stand");
     return fmi2Discard;

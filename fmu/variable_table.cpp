@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "multibody/urdf_file.hpp"
 
@@ -50,11 +51,15 @@ struct Builder {
         min_exclusive ? description + " (must be > " + formatNumber(min) + ")" : description;
     table.push_back(v);
   }
-  void gain(const std::string& name, const char* unit, RealRef ref, const std::string& what) {
-    parameter(name, Variability::kTunable, unit, 0.0, false, kInf, ref, what);
+  // A task gain in [0, max]: 0 switches that part of the task off.
+  void gain(const std::string& name, const char* unit, double max, RealRef ref,
+            const std::string& what) {
+    parameter(name, Variability::kTunable, unit, 0.0, false, max, ref, what);
   }
-  void weight(const std::string& name, RealRef ref, const std::string& what) {
-    parameter(name, Variability::kTunable, "1", 0.0, true, kInf, ref, what);
+  // A QP weight: only ratios matter, and the range keeps the QP's conditioning workable.
+  void weight(const std::string& name, double min, double max, RealRef ref,
+              const std::string& what) {
+    parameter(name, Variability::kTunable, "1", min, false, max, ref, what);
   }
   void calculated(const std::string& name, const char* unit, Getter get, int index,
                   const std::string& description) {
@@ -68,12 +73,15 @@ struct Builder {
     v.description = description;
     table.push_back(v);
   }
-  void input(const std::string& name, RealRef ref, int index, const std::string& description) {
+  void input(const std::string& name, double min, double max, RealRef ref, int index,
+             const std::string& description) {
     Variable v;
     v.name = name;
     v.causality = Causality::kInput;
     v.variability = Variability::kContinuous;
     v.unit = "m";
+    v.min = min;
+    v.max = max;
     v.real = ref;
     v.index = index;
     v.description = description;
@@ -111,70 +119,88 @@ std::vector<Variable> buildTable() {
   using F = FmuValues;
   // Parameters. Tunable ones apply from the next control instant on.
   b.gain(
-      "com.kp", "N/m", [](F& f, int) -> double& { return f.settings.control.com_kp; },
-      "CoM task stiffness (high priority)");
+      "com.kp", "N/m", 2e4, [](F& f, int) -> double& { return f.settings.control.com_kp; },
+      "CoM task stiffness (high priority); at most 2e4: sqrt(kp / 70 kg) = 17 rad/s, well inside "
+      "what a 10 ms control period tracks");
   b.gain(
-      "com.kd", "N.s/m", [](F& f, int) -> double& { return f.settings.control.com_kd; },
-      "CoM task damping");
+      "com.kd", "N.s/m", 5e3, [](F& f, int) -> double& { return f.settings.control.com_kd; },
+      "CoM task damping; at most 5e3: damping ratio 2 at the largest com.kp");
   b.gain(
-      "hand.kp", "N/m", [](F& f, int) -> double& { return f.settings.control.hand_kp; },
-      "Hand task translational stiffness (low priority; ICRA 2011: 400)");
+      "hand.kp", "N/m", 1e4, [](F& f, int) -> double& { return f.settings.control.hand_kp; },
+      "Hand task translational stiffness (low priority; ICRA 2011: 400); at most 1e4, 25 times the "
+      "paper's");
   b.gain(
-      "hand.kd", "N.s/m", [](F& f, int) -> double& { return f.settings.control.hand_kd; },
-      "Hand task translational damping (ICRA 2011: 40)");
+      "hand.kd", "N.s/m", 1e3, [](F& f, int) -> double& { return f.settings.control.hand_kd; },
+      "Hand task translational damping (ICRA 2011: 40); at most 1e3");
   b.gain(
-      "hand.kp_rot", "N.m/rad", [](F& f, int) -> double& { return f.settings.control.hand_kp_rot; },
-      "Hand task rotational stiffness (ICRA 2011: 2)");
+      "hand.kp_rot", "N.m/rad", 100,
+      [](F& f, int) -> double& { return f.settings.control.hand_kp_rot; },
+      "Hand task rotational stiffness (ICRA 2011: 2); at most 100, 50 times the paper's");
   b.gain(
-      "hand.kd_rot", "N.m.s/rad",
+      "hand.kd_rot", "N.m.s/rad", 10,
       [](F& f, int) -> double& { return f.settings.control.hand_kd_rot; },
-      "Hand task rotational damping (ICRA 2011: 0.1)");
+      "Hand task rotational damping (ICRA 2011: 0.1); at most 10");
   b.gain(
-      "waist.kp", "N.m/rad", [](F& f, int) -> double& { return f.settings.control.waist_kp; },
-      "Waist (pelvis orientation) task stiffness");
+      "waist.kp", "N.m/rad", 2e3, [](F& f, int) -> double& { return f.settings.control.waist_kp; },
+      "Waist (pelvis orientation) task stiffness; at most 2e3: about 40 rad/s on the trunk, inside "
+      "what the control period tracks");
   b.gain(
-      "waist.kd", "N.m.s/rad", [](F& f, int) -> double& { return f.settings.control.waist_kd; },
-      "Waist task damping");
+      "waist.kd", "N.m.s/rad", 200,
+      [](F& f, int) -> double& { return f.settings.control.waist_kd; },
+      "Waist task damping; at most 200");
   b.weight(
-      "weight.com", [](F& f, int) -> double& { return f.settings.control.weight_com; },
-      "QP weight of the CoM task (ICRA 2011: 1e4)");
+      "weight.com", 1, 1e6, [](F& f, int) -> double& { return f.settings.control.weight_com; },
+      "QP weight of the CoM task (ICRA 2011: 1e4); the range spans the paper's value by decades "
+      "and keeps the QP's conditioning workable");
   b.weight(
-      "weight.hand", [](F& f, int) -> double& { return f.settings.control.weight_hand; },
-      "QP weight of each hand task (ICRA 2011: 2000)");
+      "weight.hand", 0.1, 1e5, [](F& f, int) -> double& { return f.settings.control.weight_hand; },
+      "QP weight of each hand task (ICRA 2011: 2000); the range spans the paper's value by decades "
+      "and keeps the QP's conditioning workable");
   b.weight(
-      "weight.waist", [](F& f, int) -> double& { return f.settings.control.weight_waist; },
-      "QP weight of the waist task (ICRA 2011: 1000)");
+      "weight.waist", 0.1, 1e5,
+      [](F& f, int) -> double& { return f.settings.control.weight_waist; },
+      "QP weight of the waist task (ICRA 2011: 1000); the range spans the paper's value by decades "
+      "and keeps the QP's conditioning workable");
   b.weight(
-      "weight.contact", [](F& f, int) -> double& { return f.settings.control.weight_contact; },
-      "QP weight of the contact forces (ICRA 2011: 1)");
+      "weight.contact", 1e-3, 1e3,
+      [](F& f, int) -> double& { return f.settings.control.weight_contact; },
+      "QP weight of the contact forces (ICRA 2011: 1); the range spans the paper's value by "
+      "decades and keeps the QP's conditioning workable");
   b.weight(
-      "weight.gravity", [](F& f, int) -> double& { return f.settings.control.weight_gravity; },
-      "QP weight of the root's gravity term (ICRA 2011: 1e5)");
+      "weight.gravity", 100, 1e7,
+      [](F& f, int) -> double& { return f.settings.control.weight_gravity; },
+      "QP weight of the root's gravity term (ICRA 2011: 1e5); the range spans the paper's value by "
+      "decades and keeps the QP's conditioning workable");
   b.parameter(
-      "domain.radius", Variability::kTunable, "m", 0.0, true, kInf,
+      "domain.radius", Variability::kTunable, "m", 0.005, false, 0.5,
       [](F& f, int) -> double& { return f.settings.control.domain_radius; },
-      "Radius of the CoM's admissible sphere around its target (motion constraint)");
+      "Radius of the CoM's admissible sphere around its target (motion constraint); 5 mm to 0.5 m, "
+      "beyond which the CoM would leave the feet behind");
   b.parameter(
-      "contact.margin", Variability::kTunable, "N", 0.0, false, kInf,
+      "contact.margin", Variability::kTunable, "N", 0.0, false, 50.0,
       [](F& f, int) -> double& { return f.settings.control.contact_margin; },
-      "Least normal component of each friction-cone face in the QP");
+      "Least normal component of each friction-cone face in the QP; at most 50 N, below a corner's "
+      "share of body weight (86 N)");
   b.parameter(
-      "contact.mu", Variability::kFixed, "1", 0.0, true, kInf,
+      "contact.mu", Variability::kFixed, "1", 0.05, false, 2.0,
       [](F& f, int) -> double& { return f.settings.plant.contact.friction; },
-      "Foot-ground friction coefficient (plant and QP; ICRA 2011: 1.0)");
+      "Foot-ground friction coefficient (plant and QP; ICRA 2011: 1.0); 0.05 (ice) to 2 (rubber on "
+      "rough concrete)");
   b.parameter(
-      "contact.stiffness", Variability::kFixed, "N/m1.5", 0.0, true, kInf,
+      "contact.stiffness", Variability::kFixed, "N/m1.5", 1e5, false, 1e8,
       [](F& f, int) -> double& { return f.settings.plant.contact.stiffness; },
-      "Hunt-Crossley contact stiffness k in f = k d^1.5 (1 + 1.5 c d')");
+      "Hunt-Crossley contact stiffness k in f = k d^1.5 (1 + 1.5 c d'); 1e5 (a soft mat: 9 mm "
+      "under a corner's share of weight) to 1e8 (0.1 mm)");
   b.parameter(
-      "contact.damping", Variability::kFixed, "s/m", 0.0, false, kInf,
+      "contact.damping", Variability::kFixed, "s/m", 0.0, false, 10.0,
       [](F& f, int) -> double& { return f.settings.plant.contact.damping; },
-      "Hunt-Crossley contact damping c");
+      "Hunt-Crossley contact damping c; at most 10 s/m, beyond the softest materials' "
+      "Hunt-Crossley damping");
   b.parameter(
-      "contact.body.stiffness", Variability::kFixed, "N/m1.5", 0.0, true, kInf,
+      "contact.body.stiffness", Variability::kFixed, "N/m1.5", 1e5, false, 1e8,
       [](F& f, int) -> double& { return f.settings.plant.body_contact_stiffness; },
       "Hunt-Crossley stiffness of the body's collision spheres (trunk, limbs, head, hands) "
-      "against the ground; damping and friction as the soles'");
+      "against the ground; damping and friction as the soles'; 1e5 to 1e8, as the soles'");
   b.parameter(
       "fall.duration", Variability::kFixed, "s", 0.0, false, 10.0,
       [](F& f, int) -> double& { return f.settings.plant.fall_duration; },
@@ -186,23 +212,37 @@ std::vector<Variable> buildTable() {
         "comes to rest (qp.status 3)")
       .boolean = [](F& f, int) -> bool& { return f.settings.control.relax_when_fallen; };
   b.parameter(
-      "control.period", Variability::kFixed, "s", 0.0, true, 1.0,
+      "control.period", Variability::kFixed, "s", 1e-3, false, 0.05,
       [](F& f, int) -> double& { return f.settings.control.period; },
-      "Control period: torques are held between control instants (ROBIO 2011: 0.01)");
+      "Control period: torques are held between control instants (ROBIO 2011: 0.01); 1 ms (a 1 kHz "
+      "servo) to 50 ms (slower than human reflexes), which bounds the controller's work per "
+      "simulated second");
   b.parameter(
-      "posture.frequency", Variability::kFixed, "rad/s", 0.0, false, kInf,
+      "posture.frequency", Variability::kFixed, "rad/s", 0.0, false, 20.0,
       [](F& f, int) -> double& { return f.settings.control.posture_frequency; },
-      "Natural frequency of the weak joint posture task");
+      "Natural frequency of the weak joint posture task; at most 20 rad/s: a weak task, inside "
+      "what the control period tracks");
   b.parameter(
-      "solver.rtol", Variability::kFixed, "1", 0.0, true, 1.0,
+      "solver.rtol", Variability::kFixed, "1", 1e-10, false, 1e-2,
       [](F& f, int) -> double& { return f.settings.rtol; },
       "CVODE relative tolerance (fmi2SetupExperiment's tolerance, if given, replaces it); the "
-      "default keeps S1's CoM within 3e-5 m of a run at 1e-10");
+      "default keeps S1's CoM within 3e-5 m of a run at 1e-10; 1e-10 to 1e-2 (a tolerance from "
+      "fmi2SetupExperiment outside it is clamped to it, with a warning)");
   b.parameter(
-      "solver.atol", Variability::kFixed, "1", 0.0, true, kInf,
+      "solver.atol", Variability::kFixed, "1", 1e-12, false, 1e-3,
       [](F& f, int) -> double& { return f.settings.atol; },
       "CVODE absolute tolerance of positions in m and rad (velocities: 100 times it; joint "
-      "coordinates scaled by sqrt(1 kg m^2 / their inertia))");
+      "coordinates scaled by sqrt(1 kg m^2 / their inertia)); 1e-12 to 1e-3");
+  {
+    Variable& steps = b.add(
+        "solver.max_steps", VariableType::kInteger, Causality::kParameter, Variability::kFixed,
+        "CVODE steps allowed per control period (200 to 20000): a period that needs more is "
+        "discarded (fmi2Discard) instead of running on, which bounds the work of any fmi2DoStep "
+        "(standing needs 2-6 steps per period after the first ones, a landing over 400)");
+    steps.min = 200;
+    steps.max = 20000;
+    steps.integer = [](F& f) -> int& { return f.settings.max_steps; };
+  }
   {
     Variable& solver = b.add(
         "qp.solver", VariableType::kInteger, Causality::kParameter, Variability::kFixed,
@@ -255,19 +295,22 @@ std::vector<Variable> buildTable() {
   // Inputs: targets in the world frame, held over each communication step.
   for (int i = 0; i < 3; ++i)
     b.input(
-        std::string("target.com.") + kAxes[i],
+        std::string("target.com.") + kAxes[i], i < 2 ? -1.0 : 0.3, i < 2 ? 1.0 : 1.5,
         [](F& f, int k) -> double& { return f.inputs.targets.com[k]; }, i,
-        "CoM target (high priority task), world frame");
+        "CoM target (high priority task), world frame; within 1 m of the feet horizontally, "
+        "0.3 m (a deep squat) to 1.5 m high");
   for (int i = 0; i < 3; ++i)
     b.input(
-        std::string("target.lhand.") + kAxes[i],
+        std::string("target.lhand.") + kAxes[i], i < 2 ? -3.0 : -0.5, 3.0,
         [](F& f, int k) -> double& { return f.inputs.targets.lhand[k]; }, i,
-        "Left hand target (low priority task), world frame");
+        "Left hand target (low priority task), world frame; within 3 m of the feet horizontally "
+        "(the paper's out-of-reach targets are 2 m away), -0.5 to 3 m high");
   for (int i = 0; i < 3; ++i)
     b.input(
-        std::string("target.rhand.") + kAxes[i],
+        std::string("target.rhand.") + kAxes[i], i < 2 ? -3.0 : -0.5, 3.0,
         [](F& f, int k) -> double& { return f.inputs.targets.rhand[k]; }, i,
-        "Right hand target (low priority task), world frame");
+        "Right hand target (low priority task), world frame; within 3 m of the feet "
+        "horizontally, -0.5 to 3 m high");
   b.add("constraint.enabled", VariableType::kBoolean, Causality::kInput, Variability::kDiscrete,
         "Energy-based motion constraint on the low-priority targets (eq. 13-17)")
       .boolean = [](F& f, int) -> bool& { return f.inputs.constraint_enabled; };
@@ -495,6 +538,12 @@ const std::vector<Variable>& variables() {
   return table;
 }
 
+const Variable& variableNamed(const std::string& name) {
+  for (const Variable& v : variables())
+    if (v.name == name) return v;
+  throw std::logic_error("no FMU variable named '" + name + "'");
+}
+
 FmuValues defaultValues(const std::string& resource_urdf, const CoSimulation& simulation) {
   FmuValues values;
   values.settings = CoSimulationSettings();
@@ -613,10 +662,14 @@ std::string modelDescriptionXml(const FmuValues& start) {
       x << " initial=\"calculated\"";
     x << ">\n      <" << typeName(v.type);
     if (v.type == VariableType::kReal && v.unit[0] != '\0') x << " unit=\"" << v.unit << "\"";
-    if (v.causality == Causality::kParameter &&
-        (v.type == VariableType::kReal || v.type == VariableType::kInteger)) {
-      if (v.min > -1e300) x << " min=\"" << formatNumber(v.min) << "\"";
-      if (v.max < kInf) x << " max=\"" << formatNumber(v.max) << "\"";
+    if (v.settable() && (v.type == VariableType::kReal || v.type == VariableType::kInteger)) {
+      // xs:int for Integer attributes ("200", not "2e+02").
+      const auto bound = [&](double b) {
+        return v.type == VariableType::kInteger ? std::to_string(static_cast<long long>(b))
+                                                : formatNumber(b);
+      };
+      if (v.min > -1e300) x << " min=\"" << bound(v.min) << "\"";
+      if (v.max < kInf) x << " max=\"" << bound(v.max) << "\"";
     }
     if (v.settable()) {
       x << " start=\"";

@@ -66,6 +66,8 @@ struct Variable {
 // The table; a variable's value reference is its position in it (and its ModelVariables index
 // is the position + 1).
 const std::vector<Variable>& variables();
+// The variable of that name; throws std::logic_error if there is none (a name in our code).
+const Variable& variableNamed(const std::string& name);
 
 // The values an instance starts with: the defaults of the parameters, the URDF in resources,
 // and the targets at the standing pose of that body (simulation built with those settings).

@@ -16,6 +16,7 @@ PlantSimulatorOptions integrationOptions(const CoSimulationSettings& settings) {
   PlantSimulatorOptions options;
   options.integrator.rtol = settings.rtol;
   options.integrator.atol = settings.atol;
+  options.integrator.max_steps = settings.max_steps;
   // A restart at every control instant, whether the torques moved or not: CVODE's history
   // then begins at the period's start, which is what lets a restored snapshot replay its
   // period exactly (and in the closed loop the torques jump at every instant anyway).

@@ -19,6 +19,9 @@ struct CoSimulationSettings {
   double rtol = plantIntegratorDefaults().rtol;  // CVODE, relative
   // CVODE, absolute for positions (velocities get 100 atol; joints scaled by their inertia)
   double atol = plantIntegratorDefaults().atol;
+  // CVODE steps allowed per call (a control period or less): a period that needs more fails,
+  // which bounds the work of any step.
+  int max_steps = static_cast<int>(plantIntegratorDefaults().max_steps);
 };
 
 struct CoSimulationInputs {

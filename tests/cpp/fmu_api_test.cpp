@@ -183,20 +183,30 @@ TEST(FmuApi, BadUrdfFailsInitializationWithItsPath) {
 
 TEST(FmuApi, FailedIntegrationIsDiscardedWithTheLastSuccessfulTime) {
   Fmu fmu;
-  // An accuracy CVODE cannot reach: it gives up in the first step.
-  ASSERT_EQ(fmu.set("solver.rtol", 1e-300), fmi2OK);
-  ASSERT_EQ(fmu.set("solver.atol", 1e-300), fmi2OK);
-  fmu.initialize();
-  const fmi2Status status = fmi2DoStep(fmu.c, 0.0, 0.1, fmi2True);
+  // The unconstrained S1 falls; landing takes far more CVODE steps per period than the fewest
+  // solver.max_steps allows, so a period fails there.
+  const fmi2ValueReference steps = vr("solver.max_steps"), constraint = vr("constraint.enabled");
+  const fmi2Integer fewest = 200;
+  const fmi2Boolean off = fmi2False;
+  ASSERT_EQ(fmi2SetInteger(fmu.c, &steps, 1, &fewest), fmi2OK);
+  ASSERT_EQ(fmi2SetBoolean(fmu.c, &constraint, 1, &off), fmi2OK);
+  fmu.initialize(true);
+  fmi2Status status = fmi2OK;
+  double t = 0.0;
+  while (status == fmi2OK && t < 5.0) {
+    status = fmi2DoStep(fmu.c, t, 0.1, fmi2True);
+    if (status == fmi2OK) t += 0.1;
+  }
   EXPECT_EQ(status, fmi2Discard) << fmu.log.all();
   double last = -1.0;
   EXPECT_EQ(fmi2GetRealStatus(fmu.c, fmi2LastSuccessfulTime, &last), fmi2OK);
-  EXPECT_GE(last, 0.0);
-  EXPECT_LT(last, 0.1);
+  EXPECT_GE(last, t);
+  EXPECT_LT(last, t + 0.1);
+
   fmi2Boolean terminated = fmi2False;
   EXPECT_EQ(fmi2GetBooleanStatus(fmu.c, fmi2Terminated, &terminated), fmi2OK);
   EXPECT_EQ(terminated, fmi2True);
-  EXPECT_TRUE(fmu.logged("integration failed")) << fmu.log.all();
+  EXPECT_TRUE(fmu.logged("integration failed", "solver.max_steps = 200")) << fmu.log.all();
   EXPECT_TRUE(std::isfinite(fmu.get("com.z")));  // what was computed is still there
   EXPECT_EQ(fmi2DoStep(fmu.c, last, 0.01, fmi2True), fmi2Error);
   EXPECT_EQ(fmi2Terminate(fmu.c), fmi2OK);

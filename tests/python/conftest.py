@@ -36,6 +36,24 @@ def fmu_file(build_dir):
 
 
 @pytest.fixture(scope="session")
+def md(fmu_file):
+    """The FMU's model description, as fmpy reads it."""
+    import fmpy
+
+    return fmpy.read_model_description(str(fmu_file))
+
+
+@pytest.fixture(scope="session")
+def unzipdir(fmu_file, tmp_path_factory):
+    """The FMU extracted once, for fmpy.fmi2.FMU2Slave(unzipDirectory=...)."""
+    import fmpy
+
+    directory = tmp_path_factory.mktemp("VirtualHuman_fmu")
+    fmpy.extract(str(fmu_file), str(directory))
+    return directory
+
+
+@pytest.fixture(scope="session")
 def runner(build_dir):
     """The C++ scenario runner (the core without the FMU, to CSV)."""
     return _built(build_dir, Path("examples") / "vh_run_scenario", "vh_run_scenario")

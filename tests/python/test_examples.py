@@ -246,11 +246,12 @@ def test_run_scenario_writes_the_fmus_numbers(fmu_file, pose, tmp_path):
 
 
 def test_run_scenario_keeps_a_run_the_fmu_stops(fmu_file, tmp_path):
-    """An accuracy CVODE cannot reach makes the integration fail in its first step: the FMU
-    returns fmi2Discard with fmi2Terminated, fmpy stops there, and the script says so
+    """With the fewest CVODE steps per period solver.max_steps allows, the unconstrained S1's
+    landing fails: the FMU returns fmi2Discard with fmi2Terminated, fmpy stops there, and the
+    script says so
     and still writes the CSV (equal to the same run on a reused instance) and the figures."""
     done = run_script("run_scenario.py", "front", "--no-constraint", "--duration", 2.0,
-                      "--set", "solver.rtol=1e-300", "--set", "solver.atol=1e-300",
+                      "--set", "solver.max_steps=200",
                       "--out", tmp_path, "--fmu", fmu_file)
     assert done.returncode == 0, done.stderr
     assert "note: the FMU stopped the run at t = " in done.stdout
@@ -260,7 +261,7 @@ def test_run_scenario_keeps_a_run_the_fmu_stops(fmu_file, tmp_path):
     csv = vhfmu.read_csv(tmp_path / "front_unconstrained.csv")
     assert 0.0 <= csv["time"][-1] < 2.0 - 0.01
     with vhfmu.FmuSession(fmu_file) as session:
-        tolerances = {"solver.rtol": 1e-300, "solver.atol": 1e-300}
+        tolerances = {"solver.max_steps": 200}
         pose = session.initial_pose(tolerances)
         run = session.run(vhfmu.scenario_targets("front", pose), False, 2.0, tolerances)
     assert run.stopped_early and run.t_end == csv["time"][-1]

@@ -80,18 +80,6 @@ FORBIDDEN_SYSTEM_LIBRARIES = re.compile(r"sundials|nlopt|urdf|tinyxml|console_br
 
 
 @pytest.fixture(scope="module")
-def md(fmu_file):
-    return fmpy.read_model_description(str(fmu_file))
-
-
-@pytest.fixture(scope="module")
-def unzipdir(fmu_file, tmp_path_factory):
-    directory = tmp_path_factory.mktemp("VirtualHuman_fmu")
-    fmpy.extract(str(fmu_file), str(directory))
-    return directory
-
-
-@pytest.fixture(scope="module")
 def initial(unzipdir, md):
     """The calculated parameters after initialization (standing pose, shoulder height)."""
     return H.initial_values(unzipdir, md, {"domain.radius": RADIUS})
@@ -358,22 +346,27 @@ def test_half_a_metre_to_the_right_without_the_constraint_is_no_fall(fmu_file, m
     assert np.all(soles[:, -1] > 0.0)  # every corner carries load at the end
 
 
-def test_failed_integration_is_discarded_and_keeps_its_results(unzipdir, md):
-    """An accuracy CVODE cannot reach makes it give up in the first step: fmi2Discard with
-    fmi2Terminated = true (FMI 2.0 section 4.2.3), the last successful time, the outputs there,
-    and no further step."""
+def test_failed_integration_is_discarded_and_keeps_its_results(unzipdir, md, initial):
+    """The unconstrained S1's landing needs more CVODE steps in a period than the fewest
+    solver.max_steps allows: fmi2Discard with fmi2Terminated = true (FMI 2.0 section 4.2.3), the
+    last successful time, the outputs there, and no further step."""
     slave = H.Slave(unzipdir, md, name="discard").instantiate()
     try:
-        slave.initialize({"solver.rtol": 1e-300, "solver.atol": 1e-300})
+        inputs = dict(H.scenario_targets("front", initial), **{"constraint.enabled": False})
+        slave.initialize({"solver.max_steps": 200}, inputs)
+        t = 0.0
         with pytest.raises(FMICallException) as discarded:
-            slave.fmu.doStep(0.0, 0.1)
+            while t < 5.0:
+                slave.fmu.doStep(t, 0.1)
+                t += 0.1
         assert discarded.value.status == H.FMI2_DISCARD, slave.log.dump()
         assert any("integration failed" in m for st, _, m in slave.log.messages
                    if st == H.FMI2_DISCARD), slave.log.dump()
         assert slave.fmu.getStatus(0) == H.FMI2_DISCARD  # fmi2DoStepStatus
         assert slave.fmu.getBooleanStatus(fmi2Terminated) is True
         t_end = slave.fmu.getRealStatus(fmi2LastSuccessfulTime)
-        assert 0.0 <= t_end < 0.1
+        assert t <= t_end < t + 0.1
+        assert any("solver.max_steps = 200" in m for m in slave.log.texts()), slave.log.dump()
         assert np.isfinite(slave.get_real("com.z"))
         messages = refused(slave, lambda: slave.fmu.doStep(t_end, OUTPUT_INTERVAL))
         assert any("illegal call" in m for m in messages), messages
