@@ -11,6 +11,12 @@
 #include "dynamics/rnea.hpp"
 
 namespace vh {
+std::array<Eigen::Vector3d, 4> frictionFaceNormals(double mu) {
+  const double s = 1.0 / std::sqrt(1.0 + mu * mu);
+  return {Eigen::Vector3d(-s, 0.0, mu * s), Eigen::Vector3d(s, 0.0, mu * s),
+          Eigen::Vector3d(0.0, -s, mu * s), Eigen::Vector3d(0.0, s, mu * s)};
+}
+
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -31,14 +37,6 @@ Eigen::VectorXd unitQuaternionConfiguration(const Plant& plant,
   return q;
 }
 
-// Unit inward normals of the 4 faces of the linearized friction cone of f (ground on the VH):
-// n . f >= 0 keeps f inside, with edges at +-mu around the normal (eq. 2c).
-std::array<Eigen::Vector3d, 4> frictionFaceNormals(double mu) {
-  const double s = 1.0 / std::sqrt(1.0 + mu * mu);
-  return {Eigen::Vector3d(-s, 0.0, mu * s), Eigen::Vector3d(s, 0.0, mu * s),
-          Eigen::Vector3d(0.0, -s, mu * s), Eigen::Vector3d(0.0, s, mu * s)};
-}
-
 QpOptions qpOptions(const ControllerParameters& parameters) {
   QpOptions options;
   options.engine = parameters.qp_engine;
@@ -49,6 +47,46 @@ QpOptions qpOptions(const ControllerParameters& parameters) {
 ControllerTargets held_targets(const Eigen::Vector3d& com, const Eigen::Vector3d& lhand,
                                const Eigen::Vector3d& rhand) {
   return {com, lhand, rhand};
+}
+
+// The parts of the QP that change only with the parameters: friction faces (eq. 2c) with the
+// contact margin, bounds (eq. 2d), b_eq = 0; all in the scaled variables y = sqrt(w) F.
+void fillQpConstants(const ControllerParameters& p, QpProblem& problem) {
+  problem.b_eq.setZero();
+  problem.A_in.setZero();
+  const std::array<Eigen::Vector3d, 4> faces = frictionFaceNormals(p.friction);
+  const double contact_scale = 1.0 / std::sqrt(p.weight_contact);
+  for (int j = 0; j < kSoleContactCount; ++j) {
+    for (int i = 0; i < 4; ++i) {
+      // n . f >= d_c with f = -F_c  <=>  n . F_c <= -d_c, in the scaled variable y = sqrt(w) F_c.
+      problem.A_in.block<1, 3>(4 * j + i, QpLayout::kContacts + 3 * j) =
+          contact_scale * faces[i].transpose();
+      problem.b_in[4 * j + i] = -p.contact_margin;
+    }
+  }
+  const auto bound = [&](int first, int size, double limit, double weight) {
+    problem.lower.segment(first, size).setConstant(-limit * std::sqrt(weight));
+    problem.upper.segment(first, size).setConstant(limit * std::sqrt(weight));
+  };
+  bound(QpLayout::kCom, 3, p.wrench_force_bound, p.weight_com);
+  for (int block : {QpLayout::kLhand, QpLayout::kRhand}) {
+    bound(block, 3, p.wrench_force_bound, p.weight_hand);
+    bound(block + 3, 3, p.wrench_moment_bound, p.weight_hand);
+  }
+  bound(QpLayout::kWaist, 3, p.wrench_moment_bound, p.weight_waist);
+  problem.lower.segment(QpLayout::kContacts, QpLayout::kSize - QpLayout::kContacts)
+      .setConstant(-kInfinity);
+  problem.upper.segment(QpLayout::kContacts, QpLayout::kSize - QpLayout::kContacts)
+      .setConstant(kInfinity);
+}
+
+// Whether the parameters fillQpConstants reads are those it last used.
+bool sameQpConstants(const ControllerParameters& a, const ControllerParameters& b) {
+  return a.friction == b.friction && a.contact_margin == b.contact_margin &&
+         a.weight_com == b.weight_com && a.weight_hand == b.weight_hand &&
+         a.weight_waist == b.weight_waist && a.weight_contact == b.weight_contact &&
+         a.wrench_force_bound == b.wrench_force_bound &&
+         a.wrench_moment_bound == b.wrench_moment_bound;
 }
 
 }  // namespace
@@ -89,35 +127,8 @@ ControllerData::ControllerData(const Controller& controller)
       generalized(Eigen::VectorXd::Zero(controller.plant.model.nv)),
       posture_torque(Eigen::VectorXd::Zero(controller.plant.model.nActuated())) {
   for (auto& J : J_contacts) J = Matrix6x::Zero(6, controller.plant.model.nv);
-  // The fixed parts of the QP: friction faces (eq. 2c), bounds (eq. 2d), b_eq = 0.
-  const ControllerParameters& p = controller.params;
-  QpProblem& problem = qp.problem();
-  problem.b_eq.setZero();
-  problem.A_in.setZero();
-  const std::array<Eigen::Vector3d, 4> faces = frictionFaceNormals(p.friction);
-  const double contact_scale = 1.0 / std::sqrt(p.weight_contact);
-  for (int j = 0; j < kSoleContactCount; ++j) {
-    for (int i = 0; i < 4; ++i) {
-      // n . f >= d_c with f = -F_c  <=>  n . F_c <= -d_c, in the scaled variable y = sqrt(w) F_c.
-      problem.A_in.block<1, 3>(4 * j + i, QpLayout::kContacts + 3 * j) =
-          contact_scale * faces[i].transpose();
-      problem.b_in[4 * j + i] = -p.contact_margin;
-    }
-  }
-  const auto bound = [&](int first, int size, double limit, double weight) {
-    problem.lower.segment(first, size).setConstant(-limit * std::sqrt(weight));
-    problem.upper.segment(first, size).setConstant(limit * std::sqrt(weight));
-  };
-  bound(QpLayout::kCom, 3, p.wrench_force_bound, p.weight_com);
-  for (int block : {QpLayout::kLhand, QpLayout::kRhand}) {
-    bound(block, 3, p.wrench_force_bound, p.weight_hand);
-    bound(block + 3, 3, p.wrench_moment_bound, p.weight_hand);
-  }
-  bound(QpLayout::kWaist, 3, p.wrench_moment_bound, p.weight_waist);
-  problem.lower.segment(QpLayout::kContacts, QpLayout::kSize - QpLayout::kContacts)
-      .setConstant(-kInfinity);
-  problem.upper.segment(QpLayout::kContacts, QpLayout::kSize - QpLayout::kContacts)
-      .setConstant(kInfinity);
+  fillQpConstants(controller.params, qp.problem());
+  qp_constants_of = controller.params;
 }
 
 void computeControl(const Controller& controller, ControllerData& data,
@@ -128,6 +139,11 @@ void computeControl(const Controller& controller, ControllerData& data,
   const ControllerParameters& p = controller.params;
   const int n = model.nActuated();
   Data& dyn = data.dyn;
+  // Tunable parameters (contact.margin, weight.*) reach the constant parts of the QP too.
+  if (!sameQpConstants(p, data.qp_constants_of)) {
+    fillQpConstants(p, data.qp.problem());
+    data.qp_constants_of = p;
+  }
   data.q = y.segment(plant.layout.q, model.nq);
   data.q.segment<4>(3).normalize();
   data.v = y.segment(plant.layout.v, model.nv);

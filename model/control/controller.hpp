@@ -88,7 +88,13 @@ struct ControllerData {
   Eigen::VectorXd generalized;  // nv
   Eigen::VectorXd posture_torque;
   ControllerTimings timings;
+  ControllerParameters qp_constants_of;  // the parameters the QP's constant parts were filled for
 };
+
+// Unit inward normals of the 4 faces of the linearized friction cone of f (ground on the VH):
+// n . f >= 0 keeps f inside, with edges at +-mu around the normal (eq. 2c). The QP asks
+// n . f >= contact_margin of each.
+std::array<Eigen::Vector3d, 4> frictionFaceNormals(double mu);
 
 // One control period at plant state y (the plant's layout). Never throws for numerical
 // trouble: a failed QP is reported in out.qp and out.fallback, and the torques stay finite.

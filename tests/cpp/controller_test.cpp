@@ -307,6 +307,29 @@ TEST(ControllerFailures, InfeasibleQpIsDetectedAndTheTorquesStayFinite) {
   EXPECT_TRUE(c.tau.allFinite());
 }
 
+// The tunable parameters the QP's constant parts hold (contact.margin, the weights) take effect
+// when changed between periods, not only when the controller is built.
+TEST(ControllerFailures, TunedContactMarginReachesTheQp) {
+  const Plant plant(virtualHuman(), PlantParameters());
+  ClosedLoop loop(plant, ControllerParameters(), PlantSimulatorOptions());
+  const ControllerTargets targets = loop.controller().initial_targets;
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(loop.step(targets, true).ok);
+  EXPECT_EQ(loop.lastControl().qp.status, QpStatus::kSolved);
+  ControllerParameters params;
+  params.contact_margin = 1e5;  // no contact can meet it
+  loop.setControllerParameters(params);
+  ASSERT_TRUE(loop.step(targets, true).ok);
+  EXPECT_TRUE(loop.lastControl().fallback);
+  EXPECT_NE(loop.lastControl().qp.status, QpStatus::kSolved);
+  params.contact_margin = 40.0;  // feasible standing, but more than the default asks
+  loop.setControllerParameters(params);
+  ASSERT_TRUE(loop.step(targets, true).ok);
+  ASSERT_EQ(loop.lastControl().qp.status, QpStatus::kSolved);
+  const std::array<Eigen::Vector3d, 4> faces = frictionFaceNormals(params.friction);
+  for (const Eigen::Vector3d& F : loop.lastControl().contact_forces)
+    for (const Eigen::Vector3d& n : faces) EXPECT_GE(n.dot(-F), 40.0 - 1e-6);
+}
+
 // Frictionless contacts: the friction cone's faces -F_x >= d and F_x >= d (d = 5 N) contradict
 // each other, so the QP is infeasible; both engines say so (kFailed, with a message) and the
 // controller falls back.

@@ -238,3 +238,21 @@ TEST(FmuRobustness, UrdfPathMustBeABoundedRegularFileAndNeverBlocks) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(FmuRobustness, SetupExperimentToleranceIsClampedIntoTheDeclaredRange) {
+  for (const double tolerance : {1e-14, 0.5}) {
+    Fmu fmu;
+    EXPECT_EQ(fmi2SetupExperiment(fmu.c, fmi2True, tolerance, 0.0, fmi2False, 0.0), fmi2Warning);
+    EXPECT_TRUE(fmu.logged("tolerance", "solver.rtol's range")) << fmu.log.all();
+    ASSERT_EQ(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+    ASSERT_EQ(fmi2ExitInitializationMode(fmu.c), fmi2OK);
+    EXPECT_EQ(fmu.get("solver.rtol"), tolerance < 1e-10 ? 1e-10 : 1e-2);
+    EXPECT_EQ(fmi2DoStep(fmu.c, 0.0, 0.01, fmi2True), fmi2OK) << fmu.log.all();
+  }
+  Fmu inside;
+  EXPECT_EQ(fmi2SetupExperiment(inside.c, fmi2True, 1e-6, 0.0, fmi2False, 0.0), fmi2OK);
+}
+
+}  // namespace
