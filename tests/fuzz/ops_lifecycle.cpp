@@ -95,6 +95,11 @@ void Session::opSetupExperiment(Instance& i) {
   unsigned expected = v == Verdict::kLegal     ? bit(fmi2OK)
                       : v == Verdict::kIllegal ? bit(fmi2Error)
                                                : bit(fmi2OK) | bit(fmi2Error);
+  // A tolerance the FMU's solver.rtol does not allow may be clamped into its range, with a
+  // warning (fmi2Warning: done, but not quite as asked).
+  const DeclaredVariable* rtol = ctx_.md.find("solver.rtol");
+  if (v != Verdict::kIllegal && tolerance_defined && rtol != nullptr && !rtol->inRange(tolerance))
+    expected |= bit(fmi2Warning), why = "tolerance outside solver.rtol's range";
   if (!allowedIn(Fn::kSetupExperiment, i.m.phase)) expected = bit(fmi2Error), why = "state";
   const long before = i.sink->messages;
   calling(Fn::kSetupExperiment);
@@ -102,15 +107,17 @@ void Session::opSetupExperiment(Instance& i) {
       ctx_.fmi.SetupExperiment(i.c, tolerance_defined ? fmi2True : fmi2False, tolerance, start,
                                stop_defined ? fmi2True : fmi2False, stop);
   check(&i, Fn::kSetupExperiment, call, s, expected, why.empty() ? "valid" : why, before);
-  if (s != fmi2OK) return;
+  if (s != fmi2OK && s != fmi2Warning) return;
   i.m.start_time = i.m.time = start;
   i.m.last_lo = i.m.last_hi = start;
   i.m.stop_defined = stop_defined;
   i.m.stop_time = stop;
   if (tolerance_defined) {
     // The tolerance may replace a fixed parameter (solver.rtol says so): not known any more.
-    if (const DeclaredVariable* rtol = ctx_.md.find("solver.rtol"))
+    if (rtol != nullptr) {
       i.m.value_known[static_cast<std::size_t>(rtol - ctx_.md.variables.data())] = 0;
+      fixedSettingChanged(i.m);
+    }
   }
   if (tolerance_defined || start != 0.0 || stop_defined) {
     std::string text = "experiment(" + (tolerance_defined ? formatReal(tolerance) : "-") + ", " +
@@ -143,6 +150,7 @@ void Session::opExitInitializationMode(Instance& i) {
   if (s == fmi2OK) {
     i.m.phase = Phase::kStepComplete;
     i.m.terminated_flag = false;
+    i.m.pending_build = false;
     i.m.last_lo = i.m.last_hi = i.m.time;
   } else if (s == fmi2Error) {
     i.m.phase = Phase::kError;

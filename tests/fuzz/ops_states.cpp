@@ -73,7 +73,6 @@ void Session::opSetFMUstate(Instance& i) {
   const fmi2Status s = ctx_.fmi.SetFMUstate(i.c, record.state);
   check(&i, Fn::kSetFMUstate, call, s, may_refuse ? bit(fmi2OK) | bit(fmi2Error) : bit(fmi2OK),
         record.known ? "a state of this instance" : "damaged bytes", before);
-  if (s == fmi2Error && record.known && !may_refuse) buildRefused(i, call);
   // Refused as it may be: if the FMU moved nonetheless, the next mismatch says after what.
   if (s == fmi2Error && may_refuse) i.suspect = "a refused fmi2SetFMUstate";
   if (s != fmi2OK) return;

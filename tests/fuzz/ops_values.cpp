@@ -101,7 +101,7 @@ void Session::readBack(Instance& i, Fn fn, fmi2ValueReference vr, double got) {
     mismatch(&i, fn, "reads back another value than was set",
              "'" + v->name + "' = " + formatReal(got) + ", set " + formatReal(i.m.value[idx]));
   // An input the master did not set follows the body, which a build may still change.
-  if (!i.m.body_uncertain || i.m.assigned[idx]) {
+  if (!i.m.pending_build || i.m.assigned[idx] || v->causality != Causality::kInput) {
     i.m.value[idx] = got;
     i.m.value_known[idx] = 1;
   }
@@ -207,6 +207,7 @@ void Session::setValues(Instance& i, Fn fn, Type type, Draw draw, Call call) {
     const double x = static_cast<double>(values[k]);
     if (v->causality == Causality::kParameter || std::fabs(x) > 1e3 || !std::isfinite(x))
       noteSetting(i.m, *v, valueText(values[k]));
+    if (v->fixed()) fixedSettingChanged(i.m);
   }
 }
 
@@ -308,9 +309,7 @@ void Session::opSetString(Instance& i) {
       same_body = false;
   if (uncertain || !same_body) {
     i.m.body_uncertain = true;
-    for (std::size_t idx = 0; idx < ctx_.md.variables.size(); ++idx)
-      if (ctx_.md.variables[idx].causality == Causality::kInput && !i.m.assigned[idx])
-        i.m.value_known[idx] = 0;
+    fixedSettingChanged(i.m);
   }
 }
 

@@ -105,6 +105,9 @@ struct InstanceModel {
   // A file that may not be a buildable body (a damaged URDF, an empty file) was named in
   // model.urdf since the last reset: building the simulation may fail, steps may be discarded.
   bool body_uncertain = false;
+  // A fixed parameter changed since the simulation was last built: the targets the master did
+  // not set follow the new body's standing pose once it is built.
+  bool pending_build = false;
   // The non-default settings, "name=value" (for the report of a suspicious outcome).
   std::vector<std::string> settings;
 

@@ -171,8 +171,8 @@ bool Session::check(Instance* i, Fn fn, const std::string& call, fmi2Status got,
     i->suspect.clear();  // the FMU moved as the oracle expected: they agree on its state
   }
   if (i != nullptr && i->has_logger && i->logging_known && i->sink->messages == messages_before) {
-    const bool silent =
-        (got == fmi2Error && i->error_log_on) || (got == fmi2Discard && i->warning_log_on);
+    const bool silent = (got == fmi2Error && i->error_log_on) ||
+                        ((got == fmi2Discard || got == fmi2Warning) && i->warning_log_on);
     if (silent) {
       mismatch(i, fn, std::string(statusName(got)) + " without a logged message", call);
       i->logging_known = false;  // one report: the logging switches are not what they seem
@@ -206,6 +206,13 @@ void Session::noteSetting(InstanceModel& m, const DeclaredVariable& v, const std
       return;
     }
   m.settings.push_back(prefix + value);
+}
+
+void Session::fixedSettingChanged(InstanceModel& m) {
+  m.pending_build = true;
+  for (std::size_t idx = 0; idx < ctx_.md.variables.size(); ++idx)
+    if (ctx_.md.variables[idx].causality == Causality::kInput && !m.assigned[idx])
+      m.value_known[idx] = 0;
 }
 
 const DeclaredVariable* Session::variable(fmi2ValueReference vr) const {

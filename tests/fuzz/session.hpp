@@ -163,6 +163,9 @@ class Session {
   void freeAllStates(Instance& i);
   std::string describeSettings(const InstanceModel& m) const;
   void noteSetting(InstanceModel& m, const DeclaredVariable& v, const std::string& value);
+  // A fixed parameter changed: the FMU builds another simulation, whose standing pose the
+  // targets the master did not set follow (so the oracle does not know them any more).
+  void fixedSettingChanged(InstanceModel& m);
 
   const Context& ctx_;
   Report& report_;

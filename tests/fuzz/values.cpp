@@ -1,5 +1,6 @@
 #include "values.hpp"
 
+#include <algorithm>
 #include <cfloat>
 #include <climits>
 #include <cmath>
@@ -92,6 +93,11 @@ int drawInteger(Prng& prng, const DeclaredVariable& v) {
   const long long hi = std::isfinite(v.max) ? static_cast<long long>(v.max) : INT_MAX;
   const double r = prng.unit();
   if (r < 0.7 && hi - lo < 1000) return static_cast<int>(prng.between(lo, hi));
+  if (r < 0.7) {  // a wide range: near the start value, inside the range
+    const double x = (v.has_start && v.start != 0.0 ? v.start : 1.0) * prng.logUniform(0.5, 2.0);
+    return static_cast<int>(
+        std::clamp<double>(std::round(x), static_cast<double>(lo), static_cast<double>(hi)));
+  }
   std::vector<long long> candidates = {lo, hi, lo - 1, hi + 1, INT_MIN, INT_MAX, 0, -1};
   long long x = prng.pick(candidates);
   if (x < INT_MIN || x > INT_MAX) x = INT_MIN;
