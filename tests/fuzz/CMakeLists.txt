@@ -18,3 +18,24 @@ add_executable(vh_fmi_fuzzer
 target_link_libraries(vh_fmi_fuzzer PRIVATE vh_fmu_interface ${CMAKE_DL_LIBS})
 # The oracle reads what the build generates: the packed FMU's modelDescription.xml.
 add_dependencies(vh_fmi_fuzzer VirtualHuman_fmu)
+
+# The fixed-seed share CI runs (scripts/test.sh: ctest in both trees): sequences 1-2000 here,
+# 2001-2500 through the packed FMU's binary, 1-300 under ASan + UBSan (a sequence takes about
+# 0.03 s of CPU here, 0.26 s there): about 2.7 CPU minutes in all, under 1.5 minutes on 2 free
+# cores. A failure prints the command that replays its seed. The longer run:
+# tests/fuzz/run --sequences N.
+set(fuzz_fmu ${CMAKE_BINARY_DIR}/fmu/VirtualHuman)
+set(fuzz_arguments --model-description ${fuzz_fmu}/modelDescription.xml
+  --resources ${fuzz_fmu}/resources --jobs 2 --timeout 20)
+if(VH_SANITIZE)
+  add_test(NAME Fuzz.FixedSeeds COMMAND vh_fmi_fuzzer ${fuzz_arguments} --seed 1 --sequences 300
+    --out ${CMAKE_CURRENT_BINARY_DIR}/out-fixed --replay "tests/fuzz/run --sanitize")
+else()
+  add_test(NAME Fuzz.FixedSeeds COMMAND vh_fmi_fuzzer ${fuzz_arguments} --seed 1 --sequences 2000
+    --out ${CMAKE_CURRENT_BINARY_DIR}/out-fixed --replay "tests/fuzz/run")
+  add_test(NAME Fuzz.ProductBinary COMMAND vh_fmi_fuzzer ${fuzz_arguments}
+    --binary ${fuzz_fmu}/binaries/linux64/VirtualHuman.so --seed 2001 --sequences 500
+    --out ${CMAKE_CURRENT_BINARY_DIR}/out-product --replay "tests/fuzz/run --product")
+  set_tests_properties(Fuzz.ProductBinary PROPERTIES PROCESSORS 2 TIMEOUT 300)
+endif()
+set_tests_properties(Fuzz.FixedSeeds PROPERTIES PROCESSORS 2 TIMEOUT 300)

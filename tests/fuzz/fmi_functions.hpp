@@ -10,24 +10,25 @@
 
 namespace vh::fuzz {
 
-#define VH_FUZZ_FMI2_FUNCTIONS(X)                                                                  \
-  X(GetTypesPlatform)                                                                              \
-  X(GetVersion)                                                                                    \
-  X(SetDebugLogging)                                                                               \
-  X(Instantiate)                                                                                   \
-  X(FreeInstance)                                                                                  \
-  X(SetupExperiment)                                                                               \
-  X(EnterInitializationMode) X(ExitInitializationMode) X(Terminate) X(Reset) X(GetReal)            \
-      X(GetInteger) X(GetBoolean) X(GetString) X(SetReal) X(SetInteger) X(SetBoolean) X(SetString) \
-          X(GetFMUstate) X(SetFMUstate) X(FreeFMUstate) X(SerializedFMUstateSize)                  \
-              X(SerializeFMUstate) X(DeSerializeFMUstate) X(GetDirectionalDerivative)              \
-                  X(EnterEventMode) X(NewDiscreteStates) X(EnterContinuousTimeMode)                \
-                      X(CompletedIntegratorStep) X(SetTime) X(SetContinuousStates)                 \
-                          X(GetDerivatives) X(GetEventIndicators) X(GetContinuousStates)           \
-                              X(GetNominalsOfContinuousStates) X(SetRealInputDerivatives)          \
-                                  X(GetRealOutputDerivatives) X(DoStep) X(CancelStep) X(GetStatus) \
-                                      X(GetRealStatus) X(GetIntegerStatus) X(GetBooleanStatus)     \
-                                          X(GetStringStatus)
+#define VH_FUZZ_FMI2_FUNCTIONS(X)                                                                 \
+  X(GetTypesPlatform)                                                                             \
+  X(GetVersion)                                                                                   \
+  X(SetDebugLogging)                                                                              \
+  X(Instantiate)                                                                                  \
+  X(FreeInstance)                                                                                 \
+  X(SetupExperiment)                                                                              \
+  X(EnterInitializationMode)                                                                      \
+  X(ExitInitializationMode)                                                                       \
+  X(Terminate) X(Reset) X(GetReal) X(GetInteger) X(GetBoolean) X(GetString) X(SetReal)            \
+      X(SetInteger) X(SetBoolean) X(SetString) X(GetFMUstate) X(SetFMUstate) X(FreeFMUstate)      \
+          X(SerializedFMUstateSize) X(SerializeFMUstate) X(DeSerializeFMUstate)                   \
+              X(GetDirectionalDerivative) X(EnterEventMode) X(NewDiscreteStates)                  \
+                  X(EnterContinuousTimeMode) X(CompletedIntegratorStep) X(SetTime)                \
+                      X(SetContinuousStates) X(GetDerivatives) X(GetEventIndicators)              \
+                          X(GetContinuousStates) X(GetNominalsOfContinuousStates)                 \
+                              X(SetRealInputDerivatives) X(GetRealOutputDerivatives) X(DoStep)    \
+                                  X(CancelStep) X(GetStatus) X(GetRealStatus) X(GetIntegerStatus) \
+                                      X(GetBooleanStatus) X(GetStringStatus)
 
 struct FmiFunctions {
 #define VH_FUZZ_POINTER(name) decltype(&::fmi2##name) name = nullptr;

@@ -38,6 +38,7 @@ void usage() {
       "  --jobs J          children at once (default 1)\n"
       "  --timeout T       seconds per sequence before it counts as a hang (default 20)\n"
       "  --verbose         print every call with its arguments and status, and the FMU's log\n"
+      "  --stats           print how many calls of each function returned each status\n"
       "  --binary FILE     call the functions of this shared library (the packed FMU's\n"
       "                    binaries/linux64/VirtualHuman.so) instead of the linked ones\n"
       "  --out DIR         stderr of failing children and findings.txt (default fuzz-out)\n"
@@ -79,6 +80,8 @@ int main(int argc, char** argv) {
       options.timeout = std::atof(value().c_str());
     } else if (arg == "--verbose") {
       verbose = true;
+    } else if (arg == "--stats") {
+      options.statistics = true;
     } else if (arg == "--binary") {
       binary = value();
     } else if (arg == "--out") {

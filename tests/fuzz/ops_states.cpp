@@ -2,6 +2,7 @@
 // must be those of the saved instant, bit for bit), free (also a NULL state), the serialized
 // size, serialize (buffers too small, too large, NULL) and deserialize intact bytes, or bytes
 // truncated, bit-flipped, overwritten, extended, or random.
+#include <cstdint>
 #include <cstring>
 
 #include "session.hpp"
@@ -12,6 +13,30 @@ namespace vh::fuzz {
 namespace {
 
 constexpr std::size_t kMostStates = 4, kMostBytes = 4;
+constexpr std::size_t kTrailer = 8;
+
+std::uint64_t fnv1a(const fmi2Byte* bytes, std::size_t size) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (std::size_t i = 0; i < size; ++i)
+    h = (h ^ static_cast<std::uint8_t>(bytes[i])) * 1099511628211ull;
+  return h;
+}
+
+// Whether the last 8 bytes are the FNV-1a hash of the others, little-endian.
+bool hasFnvTrailer(const std::vector<fmi2Byte>& bytes) {
+  if (bytes.size() <= kTrailer) return false;
+  const std::size_t body = bytes.size() - kTrailer;
+  const std::uint64_t h = fnv1a(bytes.data(), body);
+  for (std::size_t k = 0; k < kTrailer; ++k)
+    if (static_cast<std::uint8_t>(bytes[body + k]) != ((h >> (8 * k)) & 0xff)) return false;
+  return true;
+}
+
+void appendFnvTrailer(std::vector<fmi2Byte>& bytes) {
+  const std::uint64_t h = fnv1a(bytes.data(), bytes.size());
+  for (std::size_t k = 0; k < kTrailer; ++k)
+    bytes.push_back(static_cast<fmi2Byte>((h >> (8 * k)) & 0xff));
+}
 
 }  // namespace
 
@@ -82,7 +107,8 @@ void Session::opSetFMUstate(Instance& i) {
     double t = 0.0;  // carry on from wherever the damaged state put the instance
     calling(Fn::kGetRealStatus);
     const fmi2Status ts = ctx_.fmi.GetRealStatus(i.c, fmi2LastSuccessfulTime, &t);
-    trace(&i, "fmi2GetRealStatus(fmi2LastSuccessfulTime) [time after a damaged state]", ts);
+    trace(&i, Fn::kGetRealStatus,
+          "fmi2GetRealStatus(fmi2LastSuccessfulTime) [time after a damaged state]", ts);
     if (ts == fmi2OK && std::isfinite(t)) i.m.time = t;
     return;
   }
@@ -228,6 +254,14 @@ void Session::opDeSerialize(Instance& i) {
     damage = "empty";
   } else {
     damage = "NULL";
+  }
+  // States sealed with a checksum (the FMU's are: a trailing 64-bit FNV-1a of the rest) are
+  // damaged inside the seal too: then the checks behind it, not the checksum, must refuse.
+  if (source != nullptr && damage != "intact" && damage != "NULL" && damage != "empty" &&
+      hasFnvTrailer(source->bytes) && data.size() > kTrailer && prng_.chance(0.5)) {
+    data.resize(data.size() - kTrailer);
+    appendFnvTrailer(data);
+    damage += " and resealed";
   }
   const bool null_bytes = damage == "NULL";
   const bool intact = damage == "intact";

@@ -54,6 +54,7 @@ struct Totals {
   std::map<std::string, Finding> by_key;         // mismatches, by what went wrong
   std::map<std::string, Finding> suspicious;     // by kind
   std::map<std::string, Finding> crash_reasons;  // crashes and hangs, by how they ended
+  CallCounts counts{};
 };
 
 void add(std::map<std::string, Finding>& findings, const std::string& key, std::uint64_t seed,
@@ -138,7 +139,13 @@ void collect(Child& child, int status, const RunOptions& options, Totals& totals
     const std::size_t tab = body.find('\t');
     const std::string key = body.substr(0, tab);
     const std::string detail = tab == std::string::npos ? "" : body.substr(tab + 1);
-    if (line[0] == 'C') {
+    if (line[0] == 'K') {
+      int f = -1, s = -1;
+      long n = 0;
+      if (std::sscanf(body.c_str(), "%d %d %ld", &f, &s, &n) == 3 && f >= 0 &&
+          f < static_cast<int>(Fn::kCount) && s >= 0 && s < 6)
+        totals.counts[f][s] += n;
+    } else if (line[0] == 'C') {
       reported = true;
       totals.calls += std::atol(body.c_str());
     } else if (line[0] == 'M') {
@@ -193,6 +200,18 @@ void printFindings(const char* title, const std::map<std::string, Finding>& find
     for (std::uint64_t seed : f.seeds) std::printf(" %llu", static_cast<unsigned long long>(seed));
     std::printf("\n      replay: %s --seed %llu --verbose\n", options.replay.c_str(),
                 static_cast<unsigned long long>(f.seeds.front()));
+  }
+}
+
+void printCounts(const CallCounts& counts) {
+  std::printf("\ncalls by function and status (OK Warning Discard Error Fatal Pending):\n");
+  for (int f = 0; f < static_cast<int>(Fn::kCount); ++f) {
+    long total = 0;
+    for (long n : counts[f]) total += n;
+    if (total == 0) continue;
+    std::printf("  %-36s", fnName(static_cast<Fn>(f)));
+    for (long n : counts[f]) std::printf(" %8ld", n);
+    std::printf("\n");
   }
 }
 
@@ -277,6 +296,7 @@ int runSequences(const Context& context, const RunOptions& options) {
   long suspicious_discards = 0, suspicious_other = 0;
   for (const auto& [kind, f] : totals.suspicious)
     (kind == "early-discard" ? suspicious_discards : suspicious_other) += f.count;
+  if (options.statistics) printCounts(totals.counts);
   printFindings("crashes and hangs", totals.crash_reasons, options);
   printFindings("status mismatches", totals.by_key, options);
   printFindings("suspicious (not failures)", totals.suspicious, options);

@@ -19,6 +19,7 @@ struct RunOptions {
   std::string out_directory;     // stderr of failing children, findings.txt
   std::string replay = "";       // the command that replays a seed (with --seed S --verbose)
   std::size_t memory_limit = 0;  // bytes of address space per child (0: none)
+  bool statistics = false;       // print the calls by function and status
 };
 
 // Returns the process exit code: 0 if no crash, hang or status mismatch.

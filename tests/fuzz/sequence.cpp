@@ -40,7 +40,7 @@ enum Op {
 
 // Every operation can come in every state (most are refused outside a few); the ones that
 // move the state machine on weigh more where they are allowed.
-std::vector<double> weights(const Instance& i) {
+std::vector<double> weights(const Instance& i, std::size_t bytes_available) {
   std::vector<double> w = {0.5, 0.3, 0.3, 0.3, 0.5, 0.3, 0.4, 1.0, 0.7, 1.5, 0.5, 0.5, 0.4, 1.0,
                            0.3, 0.4, 0.4, 1.0, 0.8, 0.5, 0.3, 0.6, 0.6, 0.3, 0.3, 0.3, 0.1};
   switch (i.m.phase) {
@@ -65,7 +65,8 @@ std::vector<double> weights(const Instance& i) {
       w[kReset] += 5, w[kSetState] += 2;
       break;
   }
-  if (i.states.empty()) w[kSetState] *= 0.3;
+  if (i.states.empty()) w[kSetState] *= 0.3, w[kSerialize] *= 0.3, w[kStateSize] *= 0.3;
+  if (bytes_available == 0) w[kDeSerialize] *= 0.3;
   return w;
 }
 
@@ -80,7 +81,7 @@ bool runSequence(const Context& context, std::uint64_t seed, Report& report) {
   s.opInstantiateValid("A");
   if (s.instances().empty()) {
     s.finish();
-    report.finish(s.calls());
+    report.finish(s.calls(), s.counts());
     return true;
   }
   if (prng.chance(0.08)) s.opInstantiateValid("B");
@@ -93,7 +94,7 @@ bool runSequence(const Context& context, std::uint64_t seed, Report& report) {
       continue;
     }
     Instance& i = s.target();
-    switch (static_cast<Op>(prng.weighted(weights(i)))) {
+    switch (static_cast<Op>(prng.weighted(weights(i, s.bytes().size())))) {
       case kSetDebugLogging:
         s.opSetDebugLogging(i);
         break;
@@ -181,11 +182,11 @@ bool runSequence(const Context& context, std::uint64_t seed, Report& report) {
     }
   }
   if (s.fatal()) {
-    report.finish(s.calls());
+    report.finish(s.calls(), s.counts());
     return false;
   }
   s.finish();
-  report.finish(s.calls());
+  report.finish(s.calls(), s.counts());
   return true;
 }
 

@@ -59,7 +59,12 @@ void Report::suspicious(const std::string& kind, const std::string& detail) {
   if (++suspicious_ <= kMostPerSequence) write("S " + kind + "\t" + detail);
 }
 
-void Report::finish(long calls) {
+void Report::finish(long calls, const CallCounts& counts) {
+  for (int f = 0; f < static_cast<int>(Fn::kCount); ++f)
+    for (int s = 0; s < 6; ++s)
+      if (counts[f][s] > 0)
+        write("K " + std::to_string(f) + " " + std::to_string(s) + " " +
+              std::to_string(counts[f][s]));
   write("C " + std::to_string(calls));
 }
 
@@ -85,7 +90,7 @@ void Session::finish() {
     freeAllStates(*instance);
     calling(Fn::kFreeInstance);
     ctx_.fmi.FreeInstance(instance->c);
-    trace(instance.get(), "fmi2FreeInstance()", fmi2OK);
+    trace(instance.get(), Fn::kFreeInstance, "fmi2FreeInstance()", fmi2OK);
   }
   for (const std::string& path : damaged_paths_) std::remove(path.c_str());
 }
@@ -95,8 +100,10 @@ Instance& Session::target() {
   return *instances_[0];
 }
 
-void Session::trace(const Instance* i, const std::string& call, fmi2Status status) {
+void Session::trace(const Instance* i, Fn fn, const std::string& call, fmi2Status status) {
   ++calls_;
+  const int s = static_cast<int>(status);
+  if (s >= 0 && s < 6) ++counts_[static_cast<int>(fn)][s];
   if (!ctx_.verbose) return;
   std::printf("  #%ld [%s] %s -> %s\n", calls_, i ? i->label.c_str() : "-", call.c_str(),
               statusName(status));
@@ -139,7 +146,7 @@ bool changesState(Fn fn) {
 
 bool Session::check(Instance* i, Fn fn, const std::string& call, fmi2Status got, unsigned expected,
                     const std::string& rule, long messages_before) {
-  trace(i, call, got);
+  trace(i, fn, call, got);
   if (got == fmi2Fatal) fatal_ = true;
   bool ok = true;
   if (i != nullptr) {
@@ -386,7 +393,7 @@ void Session::opInstantiateValid(const std::string& label) {
   calling(Fn::kInstantiate);
   instance->c = ctx_.fmi.Instantiate(a.name.c_str(), a.type, a.guid.c_str(), a.uri.c_str(),
                                      instance->callbacks.get(), a.visible, a.logging_on);
-  trace(instance.get(), a.text(), instance->c ? fmi2OK : fmi2Error);
+  trace(instance.get(), Fn::kInstantiate, a.text(), instance->c ? fmi2OK : fmi2Error);
   for (const std::string& what : instance->sink->malformed)
     mismatch(instance.get(), Fn::kInstantiate, "malformed log message", what);
   instance->sink->malformed.clear();
@@ -502,7 +509,7 @@ void Session::opInstantiateOdd() {
       a.name_null ? nullptr : a.name.c_str(), a.type, a.guid_null ? nullptr : a.guid.c_str(),
       a.uri_null ? nullptr : a.uri.c_str(), a.callbacks_null ? nullptr : &callbacks, a.visible,
       a.logging_on);
-  trace(nullptr, a.text(), c ? fmi2OK : fmi2Error);
+  trace(nullptr, Fn::kInstantiate, a.text(), c ? fmi2OK : fmi2Error);
   for (const std::string& what : sink.malformed)
     mismatch(nullptr, Fn::kInstantiate, "malformed log message", what + " (" + a.text() + ")");
   if (c == nullptr && outcome == kInstance)
@@ -514,7 +521,7 @@ void Session::opInstantiateOdd() {
   if (c != nullptr) {
     calling(Fn::kFreeInstance);
     ctx_.fmi.FreeInstance(c);
-    trace(nullptr, "fmi2FreeInstance(the odd instance)", fmi2OK);
+    trace(nullptr, Fn::kFreeInstance, "fmi2FreeInstance(the odd instance)", fmi2OK);
   }
 }
 
@@ -522,7 +529,7 @@ void Session::opFreeInstance(Instance& instance) {
   freeAllStates(instance);
   calling(Fn::kFreeInstance);
   ctx_.fmi.FreeInstance(instance.c);
-  trace(&instance, "fmi2FreeInstance()", fmi2OK);
+  trace(&instance, Fn::kFreeInstance, "fmi2FreeInstance()", fmi2OK);
   for (auto it = instances_.begin(); it != instances_.end(); ++it) {
     if (it->get() == &instance) {
       instances_.erase(it);
@@ -547,7 +554,7 @@ void Session::opNullComponent() {
     case 0:
       calling(Fn::kFreeInstance);
       f.FreeInstance(nullptr);
-      trace(nullptr, "fmi2FreeInstance(NULL)", fmi2OK);
+      trace(nullptr, Fn::kFreeInstance, "fmi2FreeInstance(NULL)", fmi2OK);
       return;
     case 1:
       fn = Fn::kDoStep, calling(fn), s = f.DoStep(nullptr, 0.0, 0.01, fmi2True);
@@ -602,8 +609,9 @@ void Session::opPlatformAndVersion() {
   const char* platform = ctx_.fmi.GetTypesPlatform();
   calling(Fn::kGetVersion);
   const char* version = ctx_.fmi.GetVersion();
-  trace(nullptr, std::string("fmi2GetTypesPlatform() = ") + quoted(platform), fmi2OK);
-  trace(nullptr, std::string("fmi2GetVersion() = ") + quoted(version), fmi2OK);
+  trace(nullptr, Fn::kGetTypesPlatform, std::string("fmi2GetTypesPlatform() = ") + quoted(platform),
+        fmi2OK);
+  trace(nullptr, Fn::kGetVersion, std::string("fmi2GetVersion() = ") + quoted(version), fmi2OK);
   if (platform == nullptr || std::strcmp(platform, "default") != 0)
     mismatch(nullptr, Fn::kGetTypesPlatform, "not \"default\"", quoted(platform));
   if (version == nullptr || std::strcmp(version, "2.0") != 0)

@@ -4,6 +4,7 @@
 // came with a logged message) against the oracle, and moves the model by the returned status.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +18,9 @@
 
 namespace vh::fuzz {
 
+// Calls made, by function and returned status.
+using CallCounts = std::array<std::array<long, 6>, static_cast<std::size_t>(Fn::kCount)>;
+
 // What every sequence of a run shares (read or made once, before the children fork).
 struct Context {
   FmiFunctions fmi;
@@ -27,13 +31,14 @@ struct Context {
 };
 
 // Findings, written to the parent's pipe as they happen (so that a crash keeps them): lines
-// "M key<TAB>detail" (status mismatch), "S kind<TAB>detail" (suspicious), "C calls".
+// "M key<TAB>detail" (status mismatch), "S kind<TAB>detail" (suspicious), "P function<TAB>call"
+// (before each call), "K function status count" and "C calls" (at the end).
 class Report {
  public:
   explicit Report(int fd) : fd_(fd) {}
   void mismatch(const std::string& key, const std::string& detail);
   void suspicious(const std::string& kind, const std::string& detail);
-  void finish(long calls);
+  void finish(long calls, const CallCounts& counts);
   // "P fn" before each call: the parent names the call a child hangs or crashes in.
   void calling(const char* function, const std::string& call = "");
   long mismatches() const { return mismatches_; }
@@ -89,6 +94,7 @@ class Session {
   Session& operator=(const Session&) = delete;
 
   long calls() const { return calls_; }
+  const CallCounts& counts() const { return counts_; }
   double budget() const { return budget_; }
   Prng& prng() { return prng_; }
   std::vector<std::unique_ptr<Instance>>& instances() { return instances_; }
@@ -133,7 +139,7 @@ class Session {
   // Before each FMI call: tells the parent which one is under way.
   void calling(Fn fn, const std::string& call = "") { report_.calling(fnName(fn), call); }
   // The call's text in the trace and the report; counts the call.
-  void trace(const Instance* i, const std::string& call, fmi2Status status);
+  void trace(const Instance* i, Fn fn, const std::string& call, fmi2Status status);
   void note(const std::string& text);  // a trace line that is not a call
   // Checks a returned status; false if it was not one of `expected` (already reported).
   bool check(Instance* i, Fn fn, const std::string& call, fmi2Status got, unsigned expected,
@@ -174,6 +180,7 @@ class Session {
   std::vector<std::unique_ptr<Instance>> instances_;
   std::vector<BytesRecord> bytes_;
   long calls_ = 0;
+  CallCounts counts_{};
   bool fatal_ = false, finished_ = false;
   double budget_ = 1.0;  // simulated seconds left for this sequence
   int damaged_files_ = 0;
