@@ -26,7 +26,7 @@ add_dependencies(vh_fmi_fuzzer VirtualHuman_fmu)
 # tests/fuzz/run --sequences N.
 set(fuzz_fmu ${CMAKE_BINARY_DIR}/fmu/VirtualHuman)
 set(fuzz_arguments --model-description ${fuzz_fmu}/modelDescription.xml
-  --resources ${fuzz_fmu}/resources --jobs 2 --timeout 20)
+  --resources ${fuzz_fmu}/resources --jobs 2)  # hang after 20 s (120 s under the sanitizers)
 if(VH_SANITIZE)
   add_test(NAME Fuzz.FixedSeeds COMMAND vh_fmi_fuzzer ${fuzz_arguments} --seed 1 --sequences 300
     --out ${CMAKE_CURRENT_BINARY_DIR}/out-fixed --replay "tests/fuzz/run --sanitize")

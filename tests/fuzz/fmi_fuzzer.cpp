@@ -36,7 +36,8 @@ void usage() {
       "  --sequences N     how many sequences (default 100; 1 with --seed alone)\n"
       "  --seed S          the first sequence's seed (default 1); sequence k has seed S + k\n"
       "  --jobs J          children at once (default 1)\n"
-      "  --timeout T       seconds per sequence before it counts as a hang (default 20)\n"
+      "  --timeout T       seconds per sequence before it counts as a hang (default 20; 120\n"
+      "                    under ASan + UBSan, which make a sequence about 30 times slower)\n"
       "  --verbose         print every call with its arguments and status, and the FMU's log\n"
       "  --stats           print how many calls of each function returned each status\n"
       "  --binary FILE     call the functions of this shared library (the packed FMU's\n"
@@ -54,7 +55,7 @@ std::string absolute(const std::string& path) {
 int main(int argc, char** argv) {
   std::string model_description, resources, binary, out = "fuzz-out", replay;
   vh::fuzz::RunOptions options;
-  bool sequences_given = false, seed_given = false, verbose = false;
+  bool sequences_given = false, seed_given = false, timeout_given = false, verbose = false;
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
     auto value = [&]() -> std::string {
@@ -78,6 +79,7 @@ int main(int argc, char** argv) {
       options.jobs = std::max(1, std::atoi(value().c_str()));
     } else if (arg == "--timeout") {
       options.timeout = std::atof(value().c_str());
+      timeout_given = true;
     } else if (arg == "--verbose") {
       verbose = true;
     } else if (arg == "--stats") {
@@ -102,6 +104,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (seed_given && !sequences_given) options.sequences = 1;
+  // Sequences run about 30 times slower under ASan + UBSan: the same hang is a longer wait.
+  if (!timeout_given && kSanitized) options.timeout *= 6.0;
   try {
     vh::fuzz::Context context;
     context.md = vh::fuzz::readModelDescription(model_description);

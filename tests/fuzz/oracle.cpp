@@ -198,6 +198,18 @@ Verdict classifyStep(const InstanceModel& m, double point, double step, std::str
     }
   }
   const double ulp = ulpOf(m.time, m.start_time, end);
+  // The FMU advances by end - t (t its time, which the point may miss by its tolerance): that
+  // must be the step asked for, within half of it (else a point one ulp off a huge time would
+  // be a step of 1e284 s).
+  const double deviation = std::fabs((end - m.time) - step);
+  if (step >= 16.0 * ulp && deviation > 0.5 * step + 4.0 * ulp) {
+    why = "the advance end - t is not the step size within half of it";
+    return Verdict::kIllegal;
+  }
+  if (step >= 16.0 * ulp && deviation > 0.5 * step - 4.0 * ulp) {
+    why = "the advance end - t near half the step size off it";
+    return Verdict::kEither;
+  }
   if (step < 16.0 * ulp) {
     // With the start at 0, or no step since it, the FMU's time is the oracle's to the bit: an
     // end that is not after it must be refused. Otherwise a few ulps of rounding (the FMU keeps

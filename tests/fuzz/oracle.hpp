@@ -123,7 +123,9 @@ struct Fingerprint {
 };
 
 // fmi2DoStep's arguments against the state: refused, accepted, or too close to a tolerance
-// to say (within a factor 100 of the FMU's 1e-9 relative tolerances, or below a few ulps).
+// to say (within a factor 100 of the FMU's 1e-9 relative tolerances, or below a few ulps). The
+// point must be the FMU's time within 1e-9 relative, the step finite and > 0, its end not after
+// stopTime (1e-9 relative), and the advance end - t the step within half of it.
 enum class Verdict { kLegal, kIllegal, kEither };
 Verdict classifyStep(const InstanceModel& m, double point, double step, std::string& why);
 Verdict classifySetup(bool tolerance_defined, double tolerance, double start, bool stop_defined,
