@@ -122,19 +122,18 @@ fmi2Status Instance::setDebugLogging(bool logging_on, size_t count, const fmi2St
     return fmi2OK;
   }
   if (categories == nullptr) return refuse("fmi2SetDebugLogging: categories is NULL");
+  // All names are checked before any category is switched: a refused call changes nothing.
+  bool wanted[4] = {false, false, false, false};
   for (size_t i = 0; i < count; ++i) {
-    const std::string wanted = categories[i] ? categories[i] : "";
-    bool known = false;
-    for (int k = 0; k < 4; ++k) {
-      if (wanted == kCategoryNames[k]) {
-        category_on_[k] = logging_on;
-        known = true;
-      }
-    }
-    if (!known)
-      return refuse("fmi2SetDebugLogging: unknown log category '" + wanted +
+    const std::string name = categories[i] ? categories[i] : "";
+    const auto known = std::find(std::begin(kCategoryNames), std::end(kCategoryNames), name);
+    if (known == std::end(kCategoryNames))
+      return refuse("fmi2SetDebugLogging: unknown log category '" + name +
                     "' (known: logStatusError, logStatusWarning, logEvents, logAll)");
+    wanted[known - std::begin(kCategoryNames)] = true;
   }
+  for (int k = 0; k < 4; ++k)
+    if (wanted[k]) category_on_[k] = logging_on;
   return fmi2OK;
 }
 
@@ -530,7 +529,7 @@ void Instance::restoreState(const std::uint8_t* bytes, size_t size) {
     throw SnapshotError("the state holds an unknown FMU phase " + std::to_string(phase));
   const auto finite = [](double t) { return std::isfinite(t); };
   if (!finite(start_time_) || !finite(communication_time_) || !finite(last_successful_time_) ||
-      (stop_time_defined_ && !(finite(stop_time_) && stop_time_ >= start_time_)) ||
+      (stop_time_defined_ && !(stop_time_ >= start_time_)) ||  // +inf: fmi2SetupExperiment's
       communication_time_ < start_time_ || last_successful_time_ < start_time_ ||
       last_successful_time_ > communication_time_)
     throw SnapshotError("the state holds inconsistent times: startTime " +
@@ -665,13 +664,16 @@ fmi2Status Instance::doStep(double communication_point, double step_size) {
                   ", but the FMU is at t = " + formatNumber(now));
   const double end = communication_point + step_size;
   // The communication point may differ from the FMU's time by rounding; the step must still
-  // end after it, and be resolvable at this time (1e-5 s is below a double's spacing at 1e11 s).
-  if (!(end > now))
-    return refuse("fmi2DoStep: the step from currentCommunicationPoint = " +
-                  formatNumber(communication_point) + " by communicationStepSize = " +
-                  formatNumber(step_size) + " ends at t = " + formatNumber(end) +
-                  ", not after the FMU's time " + formatNumber(now) +
-                  (end == communication_point ? " (the step is below the resolution of t)" : ""));
+  // end after it, and be resolvable at this time (1e-5 s is below a double's spacing at 1e11 s):
+  // the FMU advances by end - now, which must be the step asked for within half of it.
+  if (!(end > now) || std::fabs((end - now) - step_size) > 0.5 * step_size)
+    return refuse(
+        "fmi2DoStep: the step from currentCommunicationPoint = " +
+        formatNumber(communication_point) + " by communicationStepSize = " +
+        formatNumber(step_size) + " ends at t = " + formatNumber(end) +
+        (end > now ? ", " + formatNumber(end - now) + " s after" : ", not after") +
+        " the FMU's time " + formatNumber(now) +
+        (end - communication_point != step_size ? " (the step is below the resolution of t)" : ""));
   if (stop_time_defined_ && end > stop_time_ + 1e-9 * std::max(1.0, std::fabs(stop_time_)))
     return refuse("fmi2DoStep: the step ends at t = " + formatNumber(end) +
                   ", after stopTime = " + formatNumber(stop_time_));

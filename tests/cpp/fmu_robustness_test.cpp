@@ -256,3 +256,53 @@ TEST(FmuRobustness, SetupExperimentToleranceIsClampedIntoTheDeclaredRange) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(FmuRobustness, SetDebugLoggingWithAnUnknownCategoryChangesNothing) {
+  Fmu fmu;
+  const fmi2String categories[2] = {"logStatusError", "LOGSTATUSERROR"};
+  EXPECT_EQ(fmi2SetDebugLogging(fmu.c, fmi2False, 2, categories), fmi2Error);
+  EXPECT_TRUE(fmu.logged("unknown log category 'LOGSTATUSERROR'")) << fmu.log.all();
+  // logStatusError is still on: the next refusal is logged.
+  const std::size_t before = fmu.log.messages.size();
+  EXPECT_EQ(fmu.set("hand.kp", -1.0), fmi2Error);
+  EXPECT_GT(fmu.log.messages.size(), before);
+}
+
+TEST(FmuRobustness, CommunicationPointOffByAnUlpOfAHugeTimeIsNotAHugeStep) {
+  Fmu fmu;
+  ASSERT_EQ(fmi2SetupExperiment(fmu.c, fmi2False, 0.0, 1e300, fmi2False, 0.0), fmi2OK);
+  ASSERT_EQ(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+  ASSERT_EQ(fmi2ExitInitializationMode(fmu.c), fmi2OK);
+  const auto start = std::chrono::steady_clock::now();
+  const double next = std::nextafter(1e300, 2e300);  // 1.9e284 s later
+  EXPECT_EQ(fmi2DoStep(fmu.c, next, 0.0045, fmi2True), fmi2Error);
+  EXPECT_TRUE(fmu.logged("fmi2DoStep", "s after the FMU's time")) << fmu.log.all();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+  // At an epoch-like start time a 10 ms step is resolved well enough (2.4e-7 s apart).
+  Fmu epoch;
+  ASSERT_EQ(fmi2SetupExperiment(epoch.c, fmi2False, 0.0, 1.7e9, fmi2False, 0.0), fmi2OK);
+  ASSERT_EQ(fmi2EnterInitializationMode(epoch.c), fmi2OK);
+  ASSERT_EQ(fmi2ExitInitializationMode(epoch.c), fmi2OK);
+  double t = 1.7e9;
+  for (int k = 0; k < 5; ++k, t += 0.01)
+    ASSERT_EQ(fmi2DoStep(epoch.c, t, 0.01, fmi2True), fmi2OK) << epoch.log.all();
+}
+
+TEST(FmuRobustness, InfiniteStopTimeSurvivesAStateRoundTrip) {
+  Fmu fmu;
+  ASSERT_EQ(fmi2SetupExperiment(fmu.c, fmi2False, 0.0, 0.0, fmi2True, INFINITY), fmi2OK);
+  ASSERT_EQ(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+  ASSERT_EQ(fmi2ExitInitializationMode(fmu.c), fmi2OK);
+  ASSERT_EQ(fmi2DoStep(fmu.c, 0.0, 0.01, fmi2True), fmi2OK);
+  fmi2FMUstate state = nullptr;
+  ASSERT_EQ(fmi2GetFMUstate(fmu.c, &state), fmi2OK);
+  ASSERT_EQ(fmi2DoStep(fmu.c, 0.01, 0.01, fmi2True), fmi2OK);
+  EXPECT_EQ(fmi2SetFMUstate(fmu.c, state), fmi2OK) << fmu.log.all();
+  EXPECT_EQ(fmu.restore(fmu.serialize(state)), fmi2OK) << fmu.log.all();
+  EXPECT_EQ(fmi2DoStep(fmu.c, 0.01, 0.01, fmi2True), fmi2OK) << fmu.log.all();
+  fmi2FreeFMUstate(fmu.c, &state);
+}
+
+}  // namespace
