@@ -10,25 +10,54 @@
 
 namespace vh::fuzz {
 
-#define VH_FUZZ_FMI2_FUNCTIONS(X)                                                                 \
-  X(GetTypesPlatform)                                                                             \
-  X(GetVersion)                                                                                   \
-  X(SetDebugLogging)                                                                              \
-  X(Instantiate)                                                                                  \
-  X(FreeInstance)                                                                                 \
-  X(SetupExperiment)                                                                              \
-  X(EnterInitializationMode)                                                                      \
-  X(ExitInitializationMode)                                                                       \
-  X(Terminate) X(Reset) X(GetReal) X(GetInteger) X(GetBoolean) X(GetString) X(SetReal)            \
-      X(SetInteger) X(SetBoolean) X(SetString) X(GetFMUstate) X(SetFMUstate) X(FreeFMUstate)      \
-          X(SerializedFMUstateSize) X(SerializeFMUstate) X(DeSerializeFMUstate)                   \
-              X(GetDirectionalDerivative) X(EnterEventMode) X(NewDiscreteStates)                  \
-                  X(EnterContinuousTimeMode) X(CompletedIntegratorStep) X(SetTime)                \
-                      X(SetContinuousStates) X(GetDerivatives) X(GetEventIndicators)              \
-                          X(GetContinuousStates) X(GetNominalsOfContinuousStates)                 \
-                              X(SetRealInputDerivatives) X(GetRealOutputDerivatives) X(DoStep)    \
-                                  X(CancelStep) X(GetStatus) X(GetRealStatus) X(GetIntegerStatus) \
-                                      X(GetBooleanStatus) X(GetStringStatus)
+// Every function of FMI 2.0 (chapters 2.1 and 4.2), without the prefix.
+// clang-format off
+#define VH_FUZZ_FMI2_FUNCTIONS(X) \
+  X(GetTypesPlatform) \
+  X(GetVersion) \
+  X(SetDebugLogging) \
+  X(Instantiate) \
+  X(FreeInstance) \
+  X(SetupExperiment) \
+  X(EnterInitializationMode) \
+  X(ExitInitializationMode) \
+  X(Terminate) \
+  X(Reset) \
+  X(GetReal) \
+  X(GetInteger) \
+  X(GetBoolean) \
+  X(GetString) \
+  X(SetReal) \
+  X(SetInteger) \
+  X(SetBoolean) \
+  X(SetString) \
+  X(GetFMUstate) \
+  X(SetFMUstate) \
+  X(FreeFMUstate) \
+  X(SerializedFMUstateSize) \
+  X(SerializeFMUstate) \
+  X(DeSerializeFMUstate) \
+  X(GetDirectionalDerivative) \
+  X(EnterEventMode) \
+  X(NewDiscreteStates) \
+  X(EnterContinuousTimeMode) \
+  X(CompletedIntegratorStep) \
+  X(SetTime) \
+  X(SetContinuousStates) \
+  X(GetDerivatives) \
+  X(GetEventIndicators) \
+  X(GetContinuousStates) \
+  X(GetNominalsOfContinuousStates) \
+  X(SetRealInputDerivatives) \
+  X(GetRealOutputDerivatives) \
+  X(DoStep) \
+  X(CancelStep) \
+  X(GetStatus) \
+  X(GetRealStatus) \
+  X(GetIntegerStatus) \
+  X(GetBooleanStatus) \
+  X(GetStringStatus)
+// clang-format on
 
 struct FmiFunctions {
 #define VH_FUZZ_POINTER(name) decltype(&::fmi2##name) name = nullptr;

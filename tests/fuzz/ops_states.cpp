@@ -75,15 +75,15 @@ void Session::opGetFMUstate(Instance& i) {
     i.states.push_back(std::move(record));
 }
 
-void Session::opSetFMUstate(Instance& i) {
-  if (i.states.empty() || prng_.chance(0.04)) {
+void Session::opSetFMUstate(Instance& i, bool latest) {
+  if (i.states.empty() || (!latest && prng_.chance(0.04))) {
     const long before = i.sink->messages;
     calling(Fn::kSetFMUstate);
     const fmi2Status s = ctx_.fmi.SetFMUstate(i.c, nullptr);
     check(&i, Fn::kSetFMUstate, "fmi2SetFMUstate(NULL)", s, bit(fmi2Error), "NULL state", before);
     return;
   }
-  const StateRecord& record = i.states[prng_.below(i.states.size())];
+  const StateRecord& record = latest ? i.states.back() : i.states[prng_.below(i.states.size())];
   const InstanceModel& saved = record.snapshot;
   // A state saved before initialization builds its simulation when restored: it may be refused
   // if the body may not build.
@@ -220,12 +220,15 @@ void Session::opSerialize(Instance& i) {
   bytes_.push_back(std::move(bytes));
 }
 
-void Session::opDeSerialize(Instance& i) {
-  const BytesRecord* source = bytes_.empty() || prng_.chance(0.1) ? nullptr : &prng_.pick(bytes_);
+void Session::opDeSerialize(Instance& i, bool latest) {
+  const BytesRecord* source = latest && !bytes_.empty()             ? &bytes_.back()
+                              : bytes_.empty() || prng_.chance(0.1) ? nullptr
+                                                                    : &prng_.pick(bytes_);
   std::vector<fmi2Byte> data;
   std::string damage = "intact";
   if (source != nullptr) data = source->bytes;
-  const double r = prng_.unit();
+  // The latest bytes go on to fmi2SetFMUstate: never NULL, and damaged half the time.
+  const double r = latest ? prng_.uniform(0.05, 0.95) : prng_.unit();
   if (source == nullptr || r < 0.04) {
     data.resize(prng_.below(2048));
     for (fmi2Byte& b : data) b = static_cast<fmi2Byte>(prng_.below(256));
@@ -266,10 +269,12 @@ void Session::opDeSerialize(Instance& i) {
   const bool null_bytes = damage == "NULL";
   const bool intact = damage == "intact";
   const double t = prng_.unit();
-  const bool null_pointer = t < 0.04;
-  const bool overwrite =
-      !null_pointer && !i.states.empty() && (t < 0.18 || i.states.size() >= kMostStates);
-  const std::size_t which = overwrite ? prng_.below(i.states.size()) : 0;
+  const bool null_pointer = !latest && t < 0.04;
+  const bool overwrite = !null_pointer && !i.states.empty() &&
+                         ((!latest && t < 0.18) || i.states.size() >= kMostStates);
+  const std::size_t which = !overwrite ? 0
+                            : latest   ? i.states.size() - 1
+                                       : prng_.below(i.states.size());
   fmi2FMUstate state = overwrite ? i.states[which].state : nullptr;
   const fmi2FMUstate before_state = state;
   fmi2Byte one = 0;
@@ -321,6 +326,27 @@ void Session::opDeSerialize(Instance& i) {
     i.states[which] = std::move(record);
   else
     i.states.push_back(std::move(record));
+}
+
+void Session::opStateRoundTrip(Instance& i) {
+  if (i.states.empty()) opGetFMUstate(i);
+  if (i.states.empty()) return;
+  const std::size_t bytes_before = bytes_.size();
+  const fmi2Byte* last_before = bytes_.empty() ? nullptr : bytes_.back().bytes.data();
+  opSerialize(i);
+  const bool serialized = bytes_.size() != bytes_before ||
+                          (!bytes_.empty() && bytes_.back().bytes.data() != last_before);
+  if (!serialized) return;
+  // Into the other instance sometimes: a state travels as bytes.
+  Instance& into = instances_.size() > 1 && prng_.chance(0.3)
+                       ? *instances_[instances_[0].get() == &i ? 1 : 0]
+                       : i;
+  const std::size_t states_before = into.states.size();
+  const fmi2FMUstate last_state = into.states.empty() ? nullptr : into.states.back().state;
+  opDeSerialize(into, true);
+  const bool deserialized = into.states.size() != states_before ||
+                            (!into.states.empty() && into.states.back().state != last_state);
+  if (deserialized) opSetFMUstate(into, true);
 }
 
 }  // namespace vh::fuzz

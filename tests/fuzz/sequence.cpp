@@ -35,6 +35,7 @@ enum Op {
   kSecondOrFree,
   kNullComponent,
   kPlatform,
+  kRoundTrip,
   kOpCount
 };
 
@@ -42,7 +43,7 @@ enum Op {
 // move the state machine on weigh more where they are allowed.
 std::vector<double> weights(const Instance& i, std::size_t bytes_available) {
   std::vector<double> w = {0.5, 0.3, 0.3, 0.3, 0.5, 0.3, 0.4, 1.0, 0.7, 1.5, 0.5, 0.5, 0.4, 1.0,
-                           0.3, 0.4, 0.4, 1.0, 0.8, 0.5, 0.3, 0.6, 0.6, 0.3, 0.3, 0.3, 0.1};
+                           0.3, 0.4, 0.4, 1.0, 0.8, 0.5, 0.3, 0.6, 0.6, 0.3, 0.3, 0.3, 0.1, 0.3};
   switch (i.m.phase) {
     case Phase::kInstantiated:
       w[kSetupExperiment] += 4, w[kEnterInit] += 6, w[kSetReal] += 6, w[kSetInteger] += 1;
@@ -54,9 +55,10 @@ std::vector<double> weights(const Instance& i, std::size_t bytes_available) {
     case Phase::kStepComplete:
       w[kDoStep] += 16, w[kSetReal] += 3, w[kGetReal] += 2, w[kGetState] += 1.5;
       w[kSetState] += 1.5, w[kSerialize] += 1, w[kDeSerialize] += 1, w[kTerminate] += 0.5;
+      w[kRoundTrip] += 1.5;
       break;
     case Phase::kStepFailed:
-      w[kTerminate] += 3, w[kReset] += 3, w[kSetState] += 3, w[kStatus] += 2;
+      w[kTerminate] += 3, w[kReset] += 3, w[kSetState] += 3, w[kStatus] += 2, w[kRoundTrip] += 1;
       break;
     case Phase::kTerminated:
       w[kReset] += 4, w[kSetState] += 2, w[kStatus] += 1;
@@ -175,6 +177,9 @@ bool runSequence(const Context& context, std::uint64_t seed, Report& report) {
         break;
       case kNullComponent:
         s.opNullComponent();
+        break;
+      case kRoundTrip:
+        s.opStateRoundTrip(i);
         break;
       default:
         s.opPlatformAndVersion();

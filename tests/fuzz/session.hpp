@@ -129,11 +129,14 @@ class Session {
   void opSetString(Instance& i);
   // ops_states.cpp
   void opGetFMUstate(Instance& i);
-  void opSetFMUstate(Instance& i);
+  void opSetFMUstate(Instance& i, bool latest = false);  // latest: the last state got
   void opFreeFMUstate(Instance& i);
   void opSerializedSize(Instance& i);
   void opSerialize(Instance& i);
-  void opDeSerialize(Instance& i);
+  void opDeSerialize(Instance& i, bool latest = false);  // latest: the last bytes, to set
+  // Get (if none), serialize, deserialize (intact or damaged, here or in the other instance)
+  // and set: a state's whole way through bytes.
+  void opStateRoundTrip(Instance& i);
 
  private:
   // Before each FMI call: tells the parent which one is under way.
