@@ -1,74 +1,69 @@
 #include "sequence.hpp"
 
-#include <cstdio>
-#include <functional>
-
 namespace vh::fuzz {
 
 namespace {
 
-enum Op {
-  kSetDebugLogging,
-  kSetupExperiment,
-  kEnterInit,
-  kExitInit,
-  kDoStep,
-  kTerminate,
-  kReset,
-  kStatus,
-  kUnsupported,
-  kGetReal,
-  kGetInteger,
-  kGetBoolean,
-  kGetString,
-  kSetReal,
-  kSetInteger,
-  kSetBoolean,
-  kSetString,
-  kGetState,
-  kSetState,
-  kFreeState,
-  kStateSize,
-  kSerialize,
-  kDeSerialize,
-  kInstantiateOdd,
-  kSecondOrFree,
-  kNullComponent,
-  kPlatform,
-  kRoundTrip,
-  kOpCount
+// An operation, its weight in every state and what it adds in each (in the order of Phase:
+// instantiated, initializationMode, stepComplete, stepFailed, terminated, error). Every
+// operation can come in every state (most are refused outside a few); those that move the
+// state machine on weigh more where they are allowed.
+struct Operation {
+  double weight;
+  double more[6];
+  void (*run)(Session&, Instance&);
+  enum Needs { kNothing, kStates, kBytes } needs = kNothing;  // else it weighs 0.3 times as much
 };
 
-// Every operation can come in every state (most are refused outside a few); the ones that
-// move the state machine on weigh more where they are allowed.
+const Operation kOperations[] = {
+    {0.5, {}, [](Session& s, Instance& i) { s.opSetDebugLogging(i); }},
+    {0.3, {4, 0, 0, 0, 0, 0}, [](Session& s, Instance& i) { s.opSetupExperiment(i); }},
+    {0.3, {6, 0, 0, 0, 0, 0}, [](Session& s, Instance& i) { s.opEnterInitializationMode(i); }},
+    {0.3, {0, 8, 0, 0, 0, 0}, [](Session& s, Instance& i) { s.opExitInitializationMode(i); }},
+    {0.5, {0, 0, 16, 0, 0, 0}, [](Session& s, Instance& i) { s.opDoStep(i); }},
+    {0.3, {0, 0, 0.5, 3, 0, 0}, [](Session& s, Instance& i) { s.opTerminate(i); }},
+    {0.4, {0, 0, 0, 3, 4, 5}, [](Session& s, Instance& i) { s.opReset(i); }},
+    {1.0, {0, 0, 0, 2, 1, 0}, [](Session& s, Instance& i) { s.opStatus(i); }},
+    {0.7, {}, [](Session& s, Instance& i) { s.opUnsupported(i); }},
+    {1.5, {0, 2, 2, 0, 0, 0}, [](Session& s, Instance& i) { s.opGetReal(i); }},
+    {0.5, {}, [](Session& s, Instance& i) { s.opGetInteger(i); }},
+    {0.5, {}, [](Session& s, Instance& i) { s.opGetBoolean(i); }},
+    {0.4, {}, [](Session& s, Instance& i) { s.opGetString(i); }},
+    {1.0, {6, 4, 3, 0, 0, 0}, [](Session& s, Instance& i) { s.opSetReal(i); }},
+    {0.3, {1, 0, 0, 0, 0, 0}, [](Session& s, Instance& i) { s.opSetInteger(i); }},
+    {0.4, {1, 0, 0, 0, 0, 0}, [](Session& s, Instance& i) { s.opSetBoolean(i); }},
+    {0.4, {1.5, 0.5, 0, 0, 0, 0}, [](Session& s, Instance& i) { s.opSetString(i); }},
+    {1.0, {0, 0, 1.5, 0, 0, 0}, [](Session& s, Instance& i) { s.opGetFMUstate(i); }},
+    {0.8,
+     {0, 0, 1.5, 3, 2, 2},
+     [](Session& s, Instance& i) { s.opSetFMUstate(i); },
+     Operation::kStates},
+    {0.5, {}, [](Session& s, Instance& i) { s.opFreeFMUstate(i); }},
+    {0.3, {}, [](Session& s, Instance& i) { s.opSerializedSize(i); }, Operation::kStates},
+    {0.6,
+     {0, 0, 1, 0, 0, 0},
+     [](Session& s, Instance& i) { s.opSerialize(i); },
+     Operation::kStates},
+    {0.6,
+     {0, 0, 1, 0, 0, 0},
+     [](Session& s, Instance& i) { s.opDeSerialize(i); },
+     Operation::kBytes},
+    {0.3, {0, 0, 1.5, 1, 0, 0}, [](Session& s, Instance& i) { s.opStateRoundTrip(i); }},
+    {0.3, {}, [](Session& s, Instance&) { s.opInstantiateOdd(); }},
+    {0.3, {}, [](Session& s, Instance& i) { s.opSecondInstanceOrFree(i); }},
+    {0.3, {}, [](Session& s, Instance&) { s.opNullComponent(); }},
+    {0.1, {}, [](Session& s, Instance&) { s.opPlatformAndVersion(); }},
+};
+
 std::vector<double> weights(const Instance& i, std::size_t bytes_available) {
-  std::vector<double> w = {0.5, 0.3, 0.3, 0.3, 0.5, 0.3, 0.4, 1.0, 0.7, 1.5, 0.5, 0.5, 0.4, 1.0,
-                           0.3, 0.4, 0.4, 1.0, 0.8, 0.5, 0.3, 0.6, 0.6, 0.3, 0.3, 0.3, 0.1, 0.3};
-  switch (i.m.phase) {
-    case Phase::kInstantiated:
-      w[kSetupExperiment] += 4, w[kEnterInit] += 6, w[kSetReal] += 6, w[kSetInteger] += 1;
-      w[kSetBoolean] += 1, w[kSetString] += 1.5;
-      break;
-    case Phase::kInitialization:
-      w[kExitInit] += 8, w[kSetReal] += 4, w[kGetReal] += 2, w[kSetString] += 0.5;
-      break;
-    case Phase::kStepComplete:
-      w[kDoStep] += 16, w[kSetReal] += 3, w[kGetReal] += 2, w[kGetState] += 1.5;
-      w[kSetState] += 1.5, w[kSerialize] += 1, w[kDeSerialize] += 1, w[kTerminate] += 0.5;
-      w[kRoundTrip] += 1.5;
-      break;
-    case Phase::kStepFailed:
-      w[kTerminate] += 3, w[kReset] += 3, w[kSetState] += 3, w[kStatus] += 2, w[kRoundTrip] += 1;
-      break;
-    case Phase::kTerminated:
-      w[kReset] += 4, w[kSetState] += 2, w[kStatus] += 1;
-      break;
-    case Phase::kError:
-      w[kReset] += 5, w[kSetState] += 2;
-      break;
+  std::vector<double> w;
+  for (const Operation& op : kOperations) {
+    double x = op.weight + op.more[static_cast<int>(i.m.phase)];
+    if ((op.needs == Operation::kStates && i.states.empty()) ||
+        (op.needs == Operation::kBytes && bytes_available == 0))
+      x *= 0.3;
+    w.push_back(x);
   }
-  if (i.states.empty()) w[kSetState] *= 0.3, w[kSerialize] *= 0.3, w[kStateSize] *= 0.3;
-  if (bytes_available == 0) w[kDeSerialize] *= 0.3;
   return w;
 }
 
@@ -81,110 +76,16 @@ bool runSequence(const Context& context, std::uint64_t seed, Report& report) {
   if (prng.chance(0.3))
     for (long k = prng.between(1, 3); k > 0; --k) s.opInstantiateOdd();
   s.opInstantiateValid("A");
-  if (s.instances().empty()) {
-    s.finish();
-    report.finish(s.calls(), s.counts());
-    return true;
-  }
-  if (prng.chance(0.08)) s.opInstantiateValid("B");
+  if (!s.instances().empty() && prng.chance(0.08)) s.opInstantiateValid("B");
   const long length = prng.between(5, 60);
-  int instantiated = static_cast<int>(s.instances().size());
   for (long n = 0; n < length && !s.fatal(); ++n) {
-    if (s.instances().empty()) {
-      s.opInstantiateValid(instantiated++ % 2 ? "B" : "A");
+    if (s.instances().empty()) {  // freed, or not instantiated: a new one first
+      s.opInstantiateValid(n % 2 ? "B" : "A");
       if (s.instances().empty()) break;
       continue;
     }
     Instance& i = s.target();
-    switch (static_cast<Op>(prng.weighted(weights(i, s.bytes().size())))) {
-      case kSetDebugLogging:
-        s.opSetDebugLogging(i);
-        break;
-      case kSetupExperiment:
-        s.opSetupExperiment(i);
-        break;
-      case kEnterInit:
-        s.opEnterInitializationMode(i);
-        break;
-      case kExitInit:
-        s.opExitInitializationMode(i);
-        break;
-      case kDoStep:
-        s.opDoStep(i);
-        break;
-      case kTerminate:
-        s.opTerminate(i);
-        break;
-      case kReset:
-        s.opReset(i);
-        break;
-      case kStatus:
-        s.opStatus(i);
-        break;
-      case kUnsupported:
-        s.opUnsupported(i);
-        break;
-      case kGetReal:
-        s.opGetReal(i);
-        break;
-      case kGetInteger:
-        s.opGetInteger(i);
-        break;
-      case kGetBoolean:
-        s.opGetBoolean(i);
-        break;
-      case kGetString:
-        s.opGetString(i);
-        break;
-      case kSetReal:
-        s.opSetReal(i);
-        break;
-      case kSetInteger:
-        s.opSetInteger(i);
-        break;
-      case kSetBoolean:
-        s.opSetBoolean(i);
-        break;
-      case kSetString:
-        s.opSetString(i);
-        break;
-      case kGetState:
-        s.opGetFMUstate(i);
-        break;
-      case kSetState:
-        s.opSetFMUstate(i);
-        break;
-      case kFreeState:
-        s.opFreeFMUstate(i);
-        break;
-      case kStateSize:
-        s.opSerializedSize(i);
-        break;
-      case kSerialize:
-        s.opSerialize(i);
-        break;
-      case kDeSerialize:
-        s.opDeSerialize(i);
-        break;
-      case kInstantiateOdd:
-        s.opInstantiateOdd();
-        break;
-      case kSecondOrFree:
-        if (s.instances().size() < 2 && prng.chance(0.5))
-          s.opInstantiateValid(s.instances()[0]->label == "A" ? "B" : "A");
-        else
-          s.opFreeInstance(i);
-        break;
-      case kNullComponent:
-        s.opNullComponent();
-        break;
-      case kRoundTrip:
-        s.opStateRoundTrip(i);
-        break;
-      default:
-        s.opPlatformAndVersion();
-        break;
-    }
+    kOperations[prng.weighted(weights(i, s.bytes().size()))].run(s, i);
   }
   if (s.fatal()) {
     report.finish(s.calls(), s.counts());

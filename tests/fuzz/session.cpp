@@ -538,6 +538,13 @@ void Session::opFreeInstance(Instance& instance) {
   }
 }
 
+void Session::opSecondInstanceOrFree(Instance& instance) {
+  if (instances_.size() < 2 && prng_.chance(0.5))
+    opInstantiateValid(instances_[0]->label == "A" ? "B" : "A");
+  else
+    opFreeInstance(instance);
+}
+
 void Session::opNullComponent() {
   const FmiFunctions& f = ctx_.fmi;
   fmi2ValueReference vr = 0;

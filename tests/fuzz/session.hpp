@@ -106,6 +106,8 @@ class Session {
   void opInstantiateValid(const std::string& label);
   void opInstantiateOdd();  // arguments that are refused, or odd ones that may be accepted
   void opFreeInstance(Instance& instance);
+  // A second instance if there is one only, else this one freed.
+  void opSecondInstanceOrFree(Instance& instance);
   void opNullComponent();  // a function with c = NULL
   void opPlatformAndVersion();
   // ops_lifecycle.cpp
