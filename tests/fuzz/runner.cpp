@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -55,7 +56,14 @@ struct Totals {
   std::map<std::string, Finding> suspicious;     // by kind
   std::map<std::string, Finding> crash_reasons;  // crashes and hangs, by how they ended
   CallCounts counts{};
+  std::vector<std::pair<double, std::uint64_t>> slowest;  // (seconds, seed), the 5 longest
 };
+
+void noteDuration(Totals& totals, double seconds, std::uint64_t seed) {
+  totals.slowest.emplace_back(seconds, seed);
+  std::sort(totals.slowest.rbegin(), totals.slowest.rend());
+  if (totals.slowest.size() > 5) totals.slowest.pop_back();
+}
 
 void add(std::map<std::string, Finding>& findings, const std::string& key, std::uint64_t seed,
          const std::string& example) {
@@ -276,6 +284,9 @@ int runSequences(const Context& context, const RunOptions& options) {
       }
       int status = 0;
       if (c.fd < 0 && waitpid(c.pid, &status, c.killed ? 0 : WNOHANG) == c.pid) {
+        if (!c.killed)
+          noteDuration(totals, std::chrono::duration<double>(Clock::now() - c.started).count(),
+                       c.seed);
         collect(c, status, options, totals, findings);
         running.erase(running.begin() + static_cast<long>(k));
         polled.erase(polled.begin() + static_cast<long>(k));
@@ -293,6 +304,12 @@ int runSequences(const Context& context, const RunOptions& options) {
     }
   }
   const double wall = std::chrono::duration<double>(Clock::now() - started).count();
+  if (!totals.slowest.empty()) {
+    std::printf("\nslowest sequences (not killed):");
+    for (const auto& [seconds, seed] : totals.slowest)
+      std::printf(" %llu (%.1f s)", static_cast<unsigned long long>(seed), seconds);
+    std::printf("\n");
+  }
   long suspicious_discards = 0, suspicious_other = 0;
   for (const auto& [kind, f] : totals.suspicious)
     (kind == "early-discard" ? suspicious_discards : suspicious_other) += f.count;
