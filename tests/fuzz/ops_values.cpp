@@ -97,6 +97,11 @@ void Session::readBack(Instance& i, Fn fn, fmi2ValueReference vr, double got) {
   const DeclaredVariable* v = variable(vr);
   if (v == nullptr || !v->settable()) return;
   const std::size_t idx = indexOf(vr);
+  // Whatever the FMU chose for it (a start value, one that follows the body), a parameter or
+  // input holds a value it would accept from the master.
+  if (v->type != Type::kBoolean && !v->inRange(got))
+    mismatch(&i, fn, "holds a value outside the declared range",
+             "'" + v->name + "' = " + formatReal(got));
   if (i.m.value_known[idx] && std::memcmp(&got, &i.m.value[idx], sizeof(double)) != 0)
     mismatch(&i, fn, "reads back another value than was set",
              "'" + v->name + "' = " + formatReal(got) + ", set " + formatReal(i.m.value[idx]));

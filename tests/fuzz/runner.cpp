@@ -101,6 +101,9 @@ void add(std::map<std::string, Finding>& findings, const std::string& key, std::
     // In a C master this would have been std::terminate.
     std::fprintf(stderr, "vh_fmi_fuzzer: an exception escaped an FMI function: %s\n", e.what());
     _exit(70);
+  } catch (...) {
+    std::fprintf(stderr, "vh_fmi_fuzzer: an exception escaped an FMI function\n");
+    _exit(70);
   }
   std::fflush(stdout);
   if (!clean) _exit(0);  // after fmi2Fatal nothing may be called, not even to free
@@ -127,8 +130,7 @@ bool fileMentions(const std::string& path, const char* text) {
   return false;
 }
 
-void collect(Child& child, int status, const RunOptions& options, Totals& totals,
-             std::ofstream& findings) {
+void collect(Child& child, int status, Totals& totals, std::ofstream& findings) {
   ++totals.sequences;
   bool reported = false, failed = false;
   long mismatches = 0;
@@ -194,7 +196,6 @@ void collect(Child& child, int status, const RunOptions& options, Totals& totals
   }
   findings.flush();
   if (!failed) std::remove(child.stderr_path.c_str());
-  (void)options;
 }
 
 void printFindings(const char* title, const std::map<std::string, Finding>& findings,
@@ -287,7 +288,7 @@ int runSequences(const Context& context, const RunOptions& options) {
         if (!c.killed)
           noteDuration(totals, std::chrono::duration<double>(Clock::now() - c.started).count(),
                        c.seed);
-        collect(c, status, options, totals, findings);
+        collect(c, status, totals, findings);
         running.erase(running.begin() + static_cast<long>(k));
         polled.erase(polled.begin() + static_cast<long>(k));
         continue;

@@ -27,10 +27,12 @@ std::string quoted(const char* s) {
   return s ? "\"" + shorten(s) + "\"" : "NULL";
 }
 
-void* countedCalloc(size_t n, size_t size) {
+// The master's memory functions, given sometimes (canNotUseMemoryManagementFunctions: the FMU
+// need not call them, and may).
+void* masterCalloc(size_t n, size_t size) {
   return std::calloc(n, size);
 }
-void countedFree(void* p) {
+void masterFree(void* p) {
   std::free(p);
 }
 
@@ -388,8 +390,8 @@ void Session::opInstantiateValid(const std::string& label) {
   instance->sink->echo = ctx_.verbose;
   instance->has_logger = !a.logger_null;
   instance->callbacks.reset(new fmi2CallbackFunctions{
-      a.logger_null ? nullptr : sinkLogger, a.memory_functions ? countedCalloc : nullptr,
-      a.memory_functions ? countedFree : nullptr, nullptr, instance->sink.get()});
+      a.logger_null ? nullptr : sinkLogger, a.memory_functions ? masterCalloc : nullptr,
+      a.memory_functions ? masterFree : nullptr, nullptr, instance->sink.get()});
   calling(Fn::kInstantiate);
   instance->c = ctx_.fmi.Instantiate(a.name.c_str(), a.type, a.guid.c_str(), a.uri.c_str(),
                                      instance->callbacks.get(), a.visible, a.logging_on);
