@@ -1,20 +1,22 @@
-# The FMI 2.0 layer: the variable table and the instance (a static library the tests and the
-# model description writer share), the shared library VirtualHuman.so, and the packed FMU.
-add_library(vh_fmu_interface STATIC variable_table.cpp instance.cpp)
+# The core both FMI layers share: the variable table and the instance (a static library the
+# tests and the model description writer link too); then the FMI 2.0 layer: the shared library
+# VirtualHuman.so and the packed FMU; the FMI 3.0 layer: fmi3/CMakeLists.txt.
+add_library(vh_fmu_interface STATIC variable_table.cpp model_description_fmi3.cpp instance.cpp
+  instance_values.cpp)
 target_include_directories(vh_fmu_interface PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vh_fmu_interface PUBLIC vh_model)
 target_compile_definitions(vh_fmu_interface PRIVATE VH_VERSION="${PROJECT_VERSION}")
 
-add_library(VirtualHuman SHARED fmi2_functions.cpp)
+add_library(VirtualHuman SHARED fmi2/fmi2_functions.cpp)
 target_link_libraries(VirtualHuman PRIVATE vh_fmu_interface)
 set_target_properties(VirtualHuman PROPERTIES PREFIX "" OUTPUT_NAME VirtualHuman
-  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.map
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fmi2/exported_symbols.map
   BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN")
 # Only the fmi2* functions are exported; the C++ runtime and SUNDIALS (static) are linked in and
 # hidden; the shared libraries of NLopt and urdfdom are shipped next to the binary and found
 # through RPATH $ORIGIN (DT_RPATH, which also serves their own dependencies).
 target_link_options(VirtualHuman PRIVATE
-  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.map
+  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmi2/exported_symbols.map
   -Wl,--exclude-libs,ALL -Wl,--disable-new-dtags)
 if(NOT VH_SANITIZE)
   target_link_options(VirtualHuman PRIVATE -static-libstdc++ -static-libgcc -Wl,--no-undefined)
@@ -49,3 +51,6 @@ add_custom_command(OUTPUT ${fmu_file}
   COMMENT "Packing VirtualHuman.fmu"
   VERBATIM)
 add_custom_target(VirtualHuman_fmu ALL DEPENDS ${fmu_file})
+
+# The FMI 3.0 FMU, from the same core and the shipped libraries above.
+add_subdirectory(fmi3)

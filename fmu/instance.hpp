@@ -1,17 +1,20 @@
-// One FMI 2.0 co-simulation instance: the state machine, the variables' values, logging, FMU
-// states. Glue only: the physics is in CoSimulation, which never sees an FMI type.
+// One co-simulation instance, the core both FMI layers (fmu/fmi2/, fmu/fmi3/) serve: the state
+// machine, the variables' values, logging, FMU states. It sees no FMI type, and the physics is
+// in CoSimulation.
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "fmu/fmi2/fmi2_abi.h"
 #include "fmu/variable_table.hpp"
 
 namespace vh::fmu {
 
-// The states of FMI 2.0's co-simulation state machine (section 4.2.4), as bits for masks.
+// The states of the co-simulation state machine, as bits for masks. FMI 2.0's (section 4.2.4);
+// FMI 3.0's co-simulation without event mode has the same ones (Step Mode is kStepComplete).
 enum Phase : unsigned {
   kInstantiated = 1u << 0,
   kInitialization = 1u << 1,
@@ -23,56 +26,104 @@ enum Phase : unsigned {
 
 enum class LogCategory { kError, kWarning, kEvents, kAll };
 
+// Version-neutral statuses: FMI 2.0 and 3.0 give OK..Fatal the same numbers, and each glue file
+// maps them (static_asserts there).
+enum class Status { kOK = 0, kWarning = 1, kDiscard = 2, kError = 3, kFatal = 4 };
+
+// ValueReference and fmi3ValueReference are both 32-bit unsigned.
+using ValueReference = std::uint32_t;
+
+// The calls the core names in its messages; each glue file says what they are called in its
+// version (fmi2GetReal, fmi3GetFloat64, ...).
+enum class Call {
+  kSetDebugLogging,
+  kSetupExperiment,
+  kEnterInitializationMode,
+  kExitInitializationMode,
+  kTerminate,
+  kReset,
+  kGetReal,
+  kGetInteger,
+  kGetBoolean,
+  kGetString,
+  kSetReal,
+  kSetInteger,
+  kSetBoolean,
+  kSetString,
+  kGetFMUstate,
+  kSetFMUstate,
+  kFreeFMUstate,
+  kSerializedFMUstateSize,
+  kSerializeFMUstate,
+  kDeSerializeFMUstate,
+  kDoStep,
+  kCount
+};
+
+// What differs between the FMI versions for the core: the names of the calls, and whether an
+// array variable (q, v, tau, contact.fn) is one value reference holding all its elements
+// (FMI 3.0) or each element is a scalar of its own (FMI 2.0).
+struct Dialect {
+  const char* const* call_names;  // kCount names, indexed by Call
+  const char* const* type_names;  // the names of VariableType's Real, Integer, Boolean, String
+  bool arrays;
+};
+
+// The master's logger: status, category, message (already formatted; no '%' directives).
+using Logger = std::function<void(Status, const char* category, const char* message)>;
+
 class Instance {
  public:
   // Builds the simulation with the default settings (the URDF in resources). Throws what
-  // CoSimulation throws; fmi2Instantiate logs it and returns NULL.
-  Instance(std::string name, std::string resource_directory, const fmi2CallbackFunctions& callbacks,
-           bool logging_on);
+  // CoSimulation throws; the glue's instantiate logs it and returns NULL.
+  Instance(std::string name, std::string resource_directory, Logger logger, bool logging_on,
+           const Dialect& dialect);
 
-  fmi2Status setDebugLogging(bool logging_on, size_t count, const fmi2String categories[]);
-  fmi2Status setupExperiment(bool tolerance_defined, double tolerance, double start_time,
-                             bool stop_time_defined, double stop_time);
-  fmi2Status enterInitializationMode();
-  fmi2Status exitInitializationMode();
-  fmi2Status terminate();
-  fmi2Status reset();
+  Status setDebugLogging(bool logging_on, size_t count, const char* const categories[]);
+  Status setupExperiment(bool tolerance_defined, double tolerance, double start_time,
+                         bool stop_time_defined, double stop_time);
+  Status enterInitializationMode();
+  Status exitInitializationMode();
+  Status terminate();
+  Status reset();
 
-  fmi2Status getReal(const fmi2ValueReference vr[], size_t n, fmi2Real value[]);
-  fmi2Status getInteger(const fmi2ValueReference vr[], size_t n, fmi2Integer value[]);
-  fmi2Status getBoolean(const fmi2ValueReference vr[], size_t n, fmi2Boolean value[]);
-  fmi2Status getString(const fmi2ValueReference vr[], size_t n, fmi2String value[]);
-  fmi2Status setReal(const fmi2ValueReference vr[], size_t n, const fmi2Real value[]);
-  fmi2Status setInteger(const fmi2ValueReference vr[], size_t n, const fmi2Integer value[]);
-  fmi2Status setBoolean(const fmi2ValueReference vr[], size_t n, const fmi2Boolean value[]);
-  fmi2Status setString(const fmi2ValueReference vr[], size_t n, const fmi2String value[]);
+  // n_values counts the values (FMI 3.0's nValues: an array reference holds all its elements);
+  // with scalars only (FMI 2.0) it is n.
+  Status getReal(const ValueReference vr[], size_t n, double value[], size_t n_values);
+  Status getInteger(const ValueReference vr[], size_t n, int value[], size_t n_values);
+  // Boolean is int in FMI 2.0 and bool in FMI 3.0.
+  template <class B>
+  Status getBoolean(const ValueReference vr[], size_t n, B value[], size_t n_values);
+  Status getString(const ValueReference vr[], size_t n, const char* value[], size_t n_values);
+  Status setReal(const ValueReference vr[], size_t n, const double value[], size_t n_values);
+  Status setInteger(const ValueReference vr[], size_t n, const int value[], size_t n_values);
+  template <class B>
+  Status setBoolean(const ValueReference vr[], size_t n, const B value[], size_t n_values);
+  Status setString(const ValueReference vr[], size_t n, const char* const value[], size_t n_values);
 
-  fmi2Status getState(fmi2FMUstate* state);
-  fmi2Status setState(fmi2FMUstate state);
-  fmi2Status freeState(fmi2FMUstate* state);
-  fmi2Status serializedStateSize(fmi2FMUstate state, size_t* size);
-  fmi2Status serializeState(fmi2FMUstate state, fmi2Byte bytes[], size_t size);
-  fmi2Status deserializeState(const fmi2Byte bytes[], size_t size, fmi2FMUstate* state);
+  Status getState(void** state);
+  Status setState(void* state);
+  Status freeState(void** state);
+  Status serializedStateSize(void* state, size_t* size);
+  Status serializeState(void* state, std::uint8_t bytes[], size_t size);
+  Status deserializeState(const std::uint8_t bytes[], size_t size, void** state);
 
-  fmi2Status doStep(double communication_point, double step_size);
-  fmi2Status getStatus(int kind, fmi2Status* value);
-  fmi2Status getRealStatus(int kind, fmi2Real* value);
-  fmi2Status getBooleanStatus(int kind, fmi2Boolean* value);
-  fmi2Status getIntegerStatus(int kind, fmi2Integer* value);
-  fmi2Status getStringStatus(int kind, fmi2String* value);
+  Status doStep(double communication_point, double step_size);
+  // What a step left, for the status queries (FMI 2.0) and fmi3DoStep's out arguments.
+  unsigned phase() const { return phase_; }
+  double lastSuccessfulTime() const { return last_successful_time_; }
+  bool terminated() const { return terminated_; }  // the FMU cannot continue
   // Every function this FMU does not provide.
-  fmi2Status unsupported(const char* function, const char* why);
-  // A status query of a kind this FMU does not provide: fmi2Discard, logged as a warning.
-  fmi2Status notProvided(const char* function, int kind, const char* provided);
+  Status unsupported(const char* function, const char* why);
 
   // Logs through the master's callback if the category is on (errors and warnings are on unless
-  // switched off by fmi2SetDebugLogging). The message is formatted here: the callback gets no
-  // variable arguments (fmpy cannot expand them), and '%' is doubled for C loggers.
-  void log(fmi2Status status, LogCategory category, const std::string& message) const;
-  // Logs and returns fmi2Error (the instance stays in its state: the call changed nothing).
-  fmi2Status refuse(const std::string& message) const;
+  // switched off by SetDebugLogging). The message is formatted here, whole.
+  void log(Status status, LogCategory category, const std::string& message) const;
+  // Logs and returns Status::kError (the instance stays in its state: the call changed nothing).
+  Status refuse(const std::string& message) const;
   // Checks the call is allowed in the current state; logs "illegal call" if not.
   bool allowed(const char* function, unsigned phases) const;
+  const char* name(Call call) const { return dialect_.call_names[static_cast<int>(call)]; }
 
  private:
   // The simulation for the current parameter values: rebuilt if a fixed one changed since it
@@ -82,11 +133,24 @@ class Instance {
   CoSimulationSettings wantedSettings() const;
   // Outputs and calculated parameters need a simulation at the current time.
   bool readable(const Variable& v, const char* function);
+  // The variable's name in this dialect ("q" for q[1] with arrays).
+  std::string label(const Variable& v) const;
+  // The variable at vr (a valid one): with arrays, vr may be time's.
+  const Variable& variableAt(ValueReference vr) const;
+  // How many values the reference carries: 1, or with arrays the array's length (0 inside it).
+  size_t width(ValueReference vr) const;
+  // With arrays: every reference names a variable of that type and n_values is their count.
+  bool countMatches(const char* function, const ValueReference vr[], size_t n, VariableType type,
+                    size_t n_values) const;
+  double numberNow(const Variable& v);
+  template <class T>
+  Status getNumbers(Call call, VariableType type, const ValueReference vr[], size_t n, T value[],
+                    size_t n_values);
   // `value`: the text of a value being set, for the message (empty when getting).
-  const Variable* lookup(fmi2ValueReference vr, VariableType type, const char* function,
+  const Variable* lookup(ValueReference vr, VariableType type, const char* function,
                          const std::string& value = "") const;
   // `value` is the text of the value the master tried to set, for the message.
-  fmi2Status checkSettable(const Variable& v, const char* function, const std::string& value) const;
+  Status checkSettable(const Variable& v, const char* function, const std::string& value) const;
   void applyToSimulation(const Variable& v);
   // From the start (t = 0) with the current values: reset and restored states before stepping.
   void startSimulationOver();
@@ -98,7 +162,8 @@ class Instance {
 
   std::string name_;
   std::string resource_directory_;
-  fmi2CallbackFunctions callbacks_;
+  Logger logger_;
+  Dialect dialect_;
   bool category_on_[4] = {true, true, false, false};
   unsigned phase_ = kInstantiated;
   FmuValues values_;
@@ -110,8 +175,9 @@ class Instance {
   double stop_time_ = 0.0;
   double last_successful_time_ = 0.0;
   double communication_time_ = 0.0;  // the FMU's time: startTime, then each step's end
-  bool terminated_ = false;  // the FMU cannot continue (fmi2Terminated), after a failed step
-  std::vector<std::string> string_buffers_;  // what fmi2GetString last returned
+  bool terminated_ = false;          // the FMU cannot continue (fmi2Terminated, fmi3DoStep's
+                                     // terminateSimulation), after a failed step
+  std::vector<std::string> string_buffers_;  // what GetString last returned
 };
 
 }  // namespace vh::fmu

@@ -1,5 +1,6 @@
 #include "fmu/variable_table.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -7,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "fmu/model_description_parts.hpp"
 #include "multibody/urdf_file.hpp"
 
 namespace vh::fmu {
@@ -113,6 +115,38 @@ struct Builder {
            i);
   }
 };
+
+// What FMI 3.0's arrays hold, element by element (each element's own description says it too).
+std::string arrayDescription(const std::string& array) {
+  if (array == "q")
+    return "Configuration (46): root position in m (1-3), root orientation quaternion x, y, z, w "
+           "(4-7), joint angles in rad (8-46), depth-first URDF order";
+  if (array == "v")
+    return "Velocity (45): root linear velocity in m/s, root frame (1-3), root angular velocity "
+           "in rad/s, root frame (4-6), joint velocities in rad/s (7-45)";
+  if (array == "tau") return "Joint torques (39), held over the control period (eq. 5)";
+  if (array == "contact.fn") return "Normal force at the 8 sole corners (1-4 left, 5-8 right)";
+  throw std::logic_error("no description for the array '" + array + "'");
+}
+
+// The elements named "name[k]" form FMI 3.0's array "name": they are consecutive in the table,
+// k from 1; the first holds the length and the array's description.
+void markArrays(std::vector<Variable>& table) {
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const std::string& name = table[i].name;
+    const std::size_t bracket = name.find('[');
+    if (bracket == std::string::npos) continue;
+    table[i].array = name.substr(0, bracket);
+    const bool first = i == 0 || table[i - 1].array != table[i].array;
+    table[i].array_length = first ? 1 : 0;
+    if (first) table[i].array_description = arrayDescription(table[i].array);
+    if (!first) {
+      std::size_t start = i;
+      while (start > 0 && table[start - 1].array == table[i].array) --start;
+      ++table[start].array_length;
+    }
+  }
+}
 
 std::vector<Variable> buildTable() {
   Builder b;
@@ -439,8 +473,11 @@ std::vector<Variable> buildTable() {
       [](O o, int) { return static_cast<double>(o.control.qp.status); }, 0,
       "QP of the control instant: 0 solved, 1 inaccurate, 2 failed (fallback: gravity "
       "compensation), 3 not run (fallen, control.relax_when_fallen)");
+  markArrays(b.table);
   return b.table;
 }
+
+}  // namespace
 
 const char* causalityName(Causality c) {
   switch (c) {
@@ -452,6 +489,8 @@ const char* causalityName(Causality c) {
       return "input";
     case Causality::kOutput:
       return "output";
+    case Causality::kIndependent:
+      return "independent";
   }
   return "";
 }
@@ -522,7 +561,37 @@ bool isInputOf(const Variable& v, Feedthrough feedthrough) {
   return false;
 }
 
-}  // namespace
+const std::vector<UnitRow>& unitRows() {
+  static const std::vector<UnitRow> rows = {
+      {"1", ""},
+      {"J", "kg=\"1\" m=\"2\" s=\"-2\""},
+      {"N", "kg=\"1\" m=\"1\" s=\"-2\""},
+      {"N.m", "kg=\"1\" m=\"2\" s=\"-2\""},
+      {"N.m.s/rad", "kg=\"1\" m=\"2\" s=\"-1\" rad=\"-1\""},
+      {"N.m/rad", "kg=\"1\" m=\"2\" s=\"-2\" rad=\"-1\""},
+      {"N.s/m", "kg=\"1\" s=\"-1\""},
+      {"N/m", "kg=\"1\" s=\"-2\""},
+      {"N/m1.5", ""},  // kg m^-0.5 s^-2: BaseUnit exponents are integers, so none is given
+      {"kg", "kg=\"1\""},
+      {"m", "m=\"1\""},
+      {"m/s", "m=\"1\" s=\"-1\""},
+      {"rad", "rad=\"1\""},
+      {"rad/s", "s=\"-1\" rad=\"1\""},
+      {"s", "s=\"1\""},
+      {"s/m", "m=\"-1\" s=\"1\""},
+  };
+  return rows;
+}
+
+std::string rangeText(const Variable& v) {
+  return std::string(v.min_exclusive ? "(" : "[") + formatNumber(v.min) + ", " +
+         (std::isinf(v.max) ? std::string("inf)") : formatNumber(v.max) + "]");
+}
+
+bool acceptable(const Variable& v, double x) {
+  const bool below = v.min_exclusive ? !(x > v.min) : !(x >= v.min);
+  return std::isfinite(x) && !below && !(x > v.max);
+}
 
 std::string formatNumber(double value) {
   char buffer[32];
@@ -536,6 +605,19 @@ std::string formatNumber(double value) {
 const std::vector<Variable>& variables() {
   static const std::vector<Variable> table = buildTable();  // immutable once built
   return table;
+}
+
+const Variable& timeVariable() {
+  static const Variable time = [] {
+    Variable v;
+    v.name = "time";
+    v.causality = Causality::kIndependent;
+    v.variability = Variability::kContinuous;
+    v.unit = "s";
+    v.description = "Simulation time";
+    return v;
+  }();
+  return time;
 }
 
 const Variable& variableNamed(const std::string& name) {
@@ -610,29 +692,7 @@ std::string modelDescriptionXml(const FmuValues& start) {
     << "    canSerializeFMUstate=\"true\"\n"
     << "    providesDirectionalDerivative=\"false\"/>\n";
   x << "  <UnitDefinitions>\n";
-  struct UnitRow {
-    const char* name;
-    const char* base;
-  };
-  const UnitRow units[] = {
-      {"1", ""},
-      {"J", "kg=\"1\" m=\"2\" s=\"-2\""},
-      {"N", "kg=\"1\" m=\"1\" s=\"-2\""},
-      {"N.m", "kg=\"1\" m=\"2\" s=\"-2\""},
-      {"N.m.s/rad", "kg=\"1\" m=\"2\" s=\"-1\" rad=\"-1\""},
-      {"N.m/rad", "kg=\"1\" m=\"2\" s=\"-2\" rad=\"-1\""},
-      {"N.s/m", "kg=\"1\" s=\"-1\""},
-      {"N/m", "kg=\"1\" s=\"-2\""},
-      {"N/m1.5", ""},  // kg m^-0.5 s^-2: BaseUnit exponents are integers, so none is given
-      {"kg", "kg=\"1\""},
-      {"m", "m=\"1\""},
-      {"m/s", "m=\"1\" s=\"-1\""},
-      {"rad", "rad=\"1\""},
-      {"rad/s", "s=\"-1\" rad=\"1\""},
-      {"s", "s=\"1\""},
-      {"s/m", "m=\"-1\" s=\"1\""},
-  };
-  for (const UnitRow& u : units) {
+  for (const UnitRow& u : unitRows()) {
     if (u.base[0] == '\0')
       x << "    <Unit name=\"" << u.name << "\"/>\n";
     else

@@ -24,9 +24,10 @@ if(NOT VH_SANITIZE)
   gtest_discover_tests(vh_allocation_tests DISCOVERY_TIMEOUT 60)
 endif()
 
-# The FMI functions with the FMU's own code, linked in (sanitizers cover them in that build).
-add_executable(vh_fmu_api_tests fmu_api_test.cpp fmu_robustness_test.cpp
-  ${CMAKE_SOURCE_DIR}/fmu/fmi2_functions.cpp)
+# The FMI 2.0 and 3.0 functions with the FMU's own code, linked in (sanitizers cover them in
+# that build).
+add_executable(vh_fmu_api_tests fmu_api_test.cpp fmu_robustness_test.cpp fmu3_api_test.cpp
+  ${CMAKE_SOURCE_DIR}/fmu/fmi2/fmi2_functions.cpp ${CMAKE_SOURCE_DIR}/fmu/fmi3/fmi3_functions.cpp)
 target_link_libraries(vh_fmu_api_tests PRIVATE vh_fmu_interface GTest::gtest_main)
 target_compile_definitions(vh_fmu_api_tests PRIVATE
   VH_URDF_DIRECTORY="${CMAKE_SOURCE_DIR}/model/urdf")
@@ -39,4 +40,8 @@ if(NOT VH_SANITIZE)
     COMMAND ${CMAKE_COMMAND} -E compare_files
       ${CMAKE_SOURCE_DIR}/modelDescription/modelDescription.xml
       ${CMAKE_BINARY_DIR}/fmu/VirtualHuman/modelDescription.xml)
+  add_test(NAME ModelDescription.CheckedInFmi3MatchesTheVariableTable
+    COMMAND ${CMAKE_COMMAND} -E compare_files
+      ${CMAKE_SOURCE_DIR}/modelDescription/modelDescription-fmi3.xml
+      ${CMAKE_BINARY_DIR}/fmu/fmi3/VirtualHuman/modelDescription.xml)
 endif()

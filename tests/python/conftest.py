@@ -76,3 +76,26 @@ def random_configuration():
         return np.concatenate([rng.uniform(-1, 1, 3), quat, rng.uniform(lower, upper)])
 
     return draw
+
+
+@pytest.fixture(scope="session")
+def fmu3_file(build_dir):
+    return _built(build_dir, Path("fmu") / "VirtualHuman-fmi3.fmu", "VirtualHuman_fmi3_fmu")
+
+
+@pytest.fixture(scope="session")
+def md3(fmu3_file):
+    """The FMI 3.0 FMU's model description, as fmpy reads it (and checks it)."""
+    import fmpy
+
+    return fmpy.read_model_description(str(fmu3_file), validate=True)
+
+
+@pytest.fixture(scope="session")
+def unzipdir3(fmu3_file, tmp_path_factory):
+    """The FMI 3.0 FMU extracted once, for fmpy.fmi3.FMU3Slave(unzipDirectory=...)."""
+    import fmpy
+
+    directory = tmp_path_factory.mktemp("VirtualHuman_fmi3_fmu")
+    fmpy.extract(str(fmu3_file), str(directory))
+    return directory

@@ -1,16 +1,72 @@
-// The exported FMI 2.0 functions: each checks its instance pointer, forwards to Instance, and
-// turns any exception into an error status with a logged message. Nothing else is exported
-// (fmu/exported_symbols.map).
+// The exported FMI 2.0 functions: each checks its instance pointer, forwards to the core
+// (fmu/instance.hpp) with FMI 2.0's names and types, and turns any exception into an error
+// status with a logged message. Nothing else is exported (fmu/fmi2/exported_symbols.map).
+#include <cstdint>
 #include <cstring>
 #include <exception>
+#include <iterator>
 #include <new>
 #include <string>
 
+#include "fmu/fmi2/fmi2_abi.h"
 #include "fmu/instance.hpp"
 
 namespace {
 
+using vh::fmu::Call;
 using vh::fmu::Instance;
+using vh::fmu::Status;
+
+static_assert(static_cast<int>(Status::kOK) == fmi2OK &&
+                  static_cast<int>(Status::kWarning) == fmi2Warning &&
+                  static_cast<int>(Status::kDiscard) == fmi2Discard &&
+                  static_cast<int>(Status::kError) == fmi2Error &&
+                  static_cast<int>(Status::kFatal) == fmi2Fatal,
+              "the core's statuses are FMI 2.0's numbers");
+static_assert(sizeof(fmi2ValueReference) == sizeof(vh::fmu::ValueReference));
+
+fmi2Status fmi2(Status status) {
+  return static_cast<fmi2Status>(status);
+}
+
+// The core's calls by their FMI 2.0 names (indexed by vh::fmu::Call).
+constexpr const char* kCallNames[] = {
+    "fmi2SetDebugLogging",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2DoStep",
+};
+static_assert(std::size(kCallNames) == static_cast<std::size_t>(Call::kCount));
+constexpr const char* kTypeNames[] = {"Real", "Integer", "Boolean", "String"};
+// FMI 2.0: every element of q, v, tau, contact.fn is a scalar of its own.
+constexpr vh::fmu::Dialect kDialect{kCallNames, kTypeNames, false};
+
+// '%' doubled: FMI 2.0's logger is printf-like.
+std::string percentEscaped(const std::string& message) {
+  std::string escaped;
+  for (char ch : message) {
+    escaped += ch;
+    if (ch == '%') escaped += '%';
+  }
+  return escaped;
+}
 
 int hexDigit(char c) {
   if (c >= '0' && c <= '9') return c - '0';
@@ -63,33 +119,28 @@ int enumBits(const Enum& value) {
   return bits;
 }
 
-template <class Call>
-fmi2Status guarded(fmi2Component c, const char* function, Call&& call) {
+template <class Body>
+fmi2Status guarded(fmi2Component c, const char* function, Body&& body) {
   if (c == nullptr) return fmi2Error;  // no instance, so no logger to say why
   Instance& instance = *static_cast<Instance*>(c);
   try {
-    return call(instance);
+    return fmi2(body(instance));
   } catch (const std::bad_alloc&) {
-    instance.log(fmi2Fatal, vh::fmu::LogCategory::kError,
+    instance.log(Status::kFatal, vh::fmu::LogCategory::kError,
                  std::string(function) + ": out of memory");
     return fmi2Fatal;
   } catch (const std::exception& e) {
-    return instance.refuse(std::string(function) + ": " + e.what());
+    return fmi2(instance.refuse(std::string(function) + ": " + e.what()));
   } catch (...) {
-    return instance.refuse(std::string(function) + ": unexpected failure");
+    return fmi2(instance.refuse(std::string(function) + ": unexpected failure"));
   }
 }
 
 void logWithoutInstance(const fmi2CallbackFunctions* functions, fmi2String name,
                         const std::string& message) {
   if (functions == nullptr || functions->logger == nullptr) return;
-  std::string escaped;
-  for (char ch : message) {
-    escaped += ch;
-    if (ch == '%') escaped += '%';
-  }
   functions->logger(functions->componentEnvironment, name ? name : "", fmi2Error, "logStatusError",
-                    escaped.c_str());
+                    percentEscaped(message).c_str());
 }
 
 // fmi2Instantiate's checks and the instance; throws only what building the instance throws.
@@ -123,7 +174,63 @@ fmi2Component instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String 
                            "': " + problem);
     return nullptr;
   }
-  return new Instance(name, directory, *functions, loggingOn == fmi2True);
+  const fmi2CallbackFunctions callbacks = *functions;  // the master's may not outlive this call
+  vh::fmu::Logger logger;
+  if (callbacks.logger != nullptr)
+    logger = [callbacks, name](Status status, const char* category, const char* message) {
+      callbacks.logger(callbacks.componentEnvironment, name.c_str(), fmi2(status), category,
+                       percentEscaped(message).c_str());
+    };
+  return new Instance(name, directory, std::move(logger), loggingOn == fmi2True, kDialect);
+}
+
+// The status queries of FMI 2.0 (4.2.3), from what the core's last step left.
+constexpr unsigned kAfterStep =
+    vh::fmu::kStepComplete | vh::fmu::kStepFailed | vh::fmu::kTerminated;
+
+Status notProvided(Instance& i, const char* function, int kind, const char* provided) {
+  // FMI 2.0, 4.2.3: a status the slave cannot give is answered with fmi2Discard.
+  i.log(Status::kDiscard, vh::fmu::LogCategory::kWarning,
+        std::string(function) + ": status kind " + std::to_string(kind) + " is not provided" +
+            (provided[0] ? std::string(" (only ") + provided + ")" : std::string()));
+  return Status::kDiscard;
+}
+
+Status getStatus(Instance& i, int kind, fmi2Status* value) {
+  if (!i.allowed("fmi2GetStatus", kAfterStep)) return Status::kError;
+  if (value == nullptr) return i.refuse("fmi2GetStatus: value is NULL");
+  if (kind != fmi2DoStepStatus) return notProvided(i, "fmi2GetStatus", kind, "fmi2DoStepStatus");
+  *value = i.phase() == vh::fmu::kStepFailed ? fmi2Discard : fmi2OK;
+  return Status::kOK;
+}
+
+Status getRealStatus(Instance& i, int kind, fmi2Real* value) {
+  if (!i.allowed("fmi2GetRealStatus", kAfterStep)) return Status::kError;
+  if (value == nullptr) return i.refuse("fmi2GetRealStatus: value is NULL");
+  if (kind != fmi2LastSuccessfulTime)
+    return notProvided(i, "fmi2GetRealStatus", kind, "fmi2LastSuccessfulTime");
+  *value = i.lastSuccessfulTime();
+  return Status::kOK;
+}
+
+Status getBooleanStatus(Instance& i, int kind, fmi2Boolean* value) {
+  if (!i.allowed("fmi2GetBooleanStatus", kAfterStep)) return Status::kError;
+  if (value == nullptr) return i.refuse("fmi2GetBooleanStatus: value is NULL");
+  if (kind != fmi2Terminated) return notProvided(i, "fmi2GetBooleanStatus", kind, "fmi2Terminated");
+  *value = i.terminated() ? fmi2True : fmi2False;
+  return Status::kOK;
+}
+
+Status getIntegerStatus(Instance& i, int kind, fmi2Integer* value) {
+  if (!i.allowed("fmi2GetIntegerStatus", kAfterStep)) return Status::kError;
+  if (value == nullptr) return i.refuse("fmi2GetIntegerStatus: value is NULL");
+  return notProvided(i, "fmi2GetIntegerStatus", kind, "");
+}
+
+Status getStringStatus(Instance& i, int kind, fmi2String* value) {
+  if (!i.allowed("fmi2GetStringStatus", kAfterStep)) return Status::kError;
+  if (value == nullptr) return i.refuse("fmi2GetStringStatus: value is NULL");
+  return notProvided(i, "fmi2GetStringStatus", kind, "");  // fmi2PendingStatus: never pending
 }
 
 }  // namespace
@@ -192,42 +299,46 @@ fmi2Status fmi2Reset(fmi2Component c) {
 
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                        fmi2Real value[]) {
-  return guarded(c, "fmi2GetReal", [&](Instance& i) { return i.getReal(vr, nvr, value); });
+  return guarded(c, "fmi2GetReal", [&](Instance& i) { return i.getReal(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                           fmi2Integer value[]) {
-  return guarded(c, "fmi2GetInteger", [&](Instance& i) { return i.getInteger(vr, nvr, value); });
+  return guarded(c, "fmi2GetInteger",
+                 [&](Instance& i) { return i.getInteger(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                           fmi2Boolean value[]) {
-  return guarded(c, "fmi2GetBoolean", [&](Instance& i) { return i.getBoolean(vr, nvr, value); });
+  return guarded(c, "fmi2GetBoolean",
+                 [&](Instance& i) { return i.getBoolean(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                          fmi2String value[]) {
-  return guarded(c, "fmi2GetString", [&](Instance& i) { return i.getString(vr, nvr, value); });
+  return guarded(c, "fmi2GetString", [&](Instance& i) { return i.getString(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                        const fmi2Real value[]) {
-  return guarded(c, "fmi2SetReal", [&](Instance& i) { return i.setReal(vr, nvr, value); });
+  return guarded(c, "fmi2SetReal", [&](Instance& i) { return i.setReal(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                           const fmi2Integer value[]) {
-  return guarded(c, "fmi2SetInteger", [&](Instance& i) { return i.setInteger(vr, nvr, value); });
+  return guarded(c, "fmi2SetInteger",
+                 [&](Instance& i) { return i.setInteger(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                           const fmi2Boolean value[]) {
-  return guarded(c, "fmi2SetBoolean", [&](Instance& i) { return i.setBoolean(vr, nvr, value); });
+  return guarded(c, "fmi2SetBoolean",
+                 [&](Instance& i) { return i.setBoolean(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                          const fmi2String value[]) {
-  return guarded(c, "fmi2SetString", [&](Instance& i) { return i.setString(vr, nvr, value); });
+  return guarded(c, "fmi2SetString", [&](Instance& i) { return i.setString(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* state) {
@@ -249,14 +360,16 @@ fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate state, size_
 
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte serializedState[],
                                  size_t size) {
-  return guarded(c, "fmi2SerializeFMUstate",
-                 [&](Instance& i) { return i.serializeState(state, serializedState, size); });
+  return guarded(c, "fmi2SerializeFMUstate", [&](Instance& i) {
+    return i.serializeState(state, reinterpret_cast<std::uint8_t*>(serializedState), size);
+  });
 }
 
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size,
                                    fmi2FMUstate* state) {
-  return guarded(c, "fmi2DeSerializeFMUstate",
-                 [&](Instance& i) { return i.deserializeState(serializedState, size, state); });
+  return guarded(c, "fmi2DeSerializeFMUstate", [&](Instance& i) {
+    return i.deserializeState(reinterpret_cast<const std::uint8_t*>(serializedState), size, state);
+  });
 }
 
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference[], size_t,
@@ -333,27 +446,27 @@ fmi2Status fmi2CancelStep(fmi2Component c) {
 }
 
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status* value) {
-  return guarded(c, "fmi2GetStatus", [&](Instance& i) { return i.getStatus(enumBits(s), value); });
+  return guarded(c, "fmi2GetStatus", [&](Instance& i) { return getStatus(i, enumBits(s), value); });
 }
 
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real* value) {
   return guarded(c, "fmi2GetRealStatus",
-                 [&](Instance& i) { return i.getRealStatus(enumBits(s), value); });
+                 [&](Instance& i) { return getRealStatus(i, enumBits(s), value); });
 }
 
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer* value) {
   return guarded(c, "fmi2GetIntegerStatus",
-                 [&](Instance& i) { return i.getIntegerStatus(enumBits(s), value); });
+                 [&](Instance& i) { return getIntegerStatus(i, enumBits(s), value); });
 }
 
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean* value) {
   return guarded(c, "fmi2GetBooleanStatus",
-                 [&](Instance& i) { return i.getBooleanStatus(enumBits(s), value); });
+                 [&](Instance& i) { return getBooleanStatus(i, enumBits(s), value); });
 }
 
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String* value) {
   return guarded(c, "fmi2GetStringStatus",
-                 [&](Instance& i) { return i.getStringStatus(enumBits(s), value); });
+                 [&](Instance& i) { return getStringStatus(i, enumBits(s), value); });
 }
 
 }  // extern "C"

@@ -1,0 +1,41 @@
+# The FMI 3.0 layer: the shared library (binaries/x86_64-linux/VirtualHuman.so, the
+# modelIdentifier as for FMI 2.0) and the packed VirtualHuman-fmi3.fmu, next to VirtualHuman.fmu.
+add_library(VirtualHuman_fmi3 SHARED fmi3_functions.cpp)
+target_link_libraries(VirtualHuman_fmi3 PRIVATE vh_fmu_interface)
+set_target_properties(VirtualHuman_fmi3 PROPERTIES PREFIX "" OUTPUT_NAME VirtualHuman
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.map
+  BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN")
+# As for FMI 2.0: only fmi3* exported, the C++ runtime and SUNDIALS linked in and hidden.
+target_link_options(VirtualHuman_fmi3 PRIVATE
+  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.map
+  -Wl,--exclude-libs,ALL -Wl,--disable-new-dtags)
+if(NOT VH_SANITIZE)
+  target_link_options(VirtualHuman_fmi3 PRIVATE -static-libstdc++ -static-libgcc
+    -Wl,--no-undefined)
+endif()
+
+set(fmu3_dir ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman)
+set(fmu3_file ${CMAKE_BINARY_DIR}/fmu/VirtualHuman-fmi3.fmu)
+set(fmu3_binaries ${fmu3_dir}/binaries/x86_64-linux)
+set(copy_libraries3)
+foreach(library ${VH_SHIPPED_LIBRARIES})
+  list(APPEND copy_libraries3 COMMAND ${CMAKE_COMMAND} -E copy ${VH_LIB_${library}}
+    ${fmu3_binaries}/${library})
+endforeach()
+add_custom_command(OUTPUT ${fmu3_file}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${fmu3_dir} ${fmu3_file}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${fmu3_binaries} ${fmu3_dir}/resources
+    ${fmu3_dir}/documentation
+  COMMAND vh_write_model_description --fmi3 ${VH_URDF} ${fmu3_dir}/modelDescription.xml
+  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:VirtualHuman_fmi3> ${fmu3_binaries}/
+  ${copy_libraries3}
+  COMMAND ${CMAKE_COMMAND} -E copy ${VH_URDF} ${fmu3_dir}/resources/virtual_human.urdf
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/fmu/documentation/index.html
+    ${fmu3_dir}/documentation/index.html
+  COMMAND cd ${fmu3_dir} && zip -q -r -X ${fmu3_file} modelDescription.xml binaries resources
+    documentation
+  DEPENDS VirtualHuman_fmi3 vh_write_model_description ${VH_URDF}
+    ${CMAKE_SOURCE_DIR}/fmu/documentation/index.html
+  COMMENT "Packing VirtualHuman-fmi3.fmu"
+  VERBATIM)
+add_custom_target(VirtualHuman_fmi3_fmu ALL DEPENDS ${fmu3_file})

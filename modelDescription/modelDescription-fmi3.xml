@@ -1,0 +1,262 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Generated from fmu/variable_table.cpp by modelDescription/write_model_description; do not edit. -->
+<fmiModelDescription
+  fmiVersion="3.0"
+  modelName="VirtualHuman"
+  instantiationToken="{2b92646a-5837-1fa6-488c-1ff9ec34cf11}"
+  description="A 70 kg virtual human (6 root + 39 joint DoF) on flat ground that keeps its balance while it reaches with its hands: energy-based two-level prioritized control (Liu et al., ROBIO 2011), CVODE integration"
+  version="0.1.0"
+  generationTool="VirtualHuman 0.1.0 (fmu/variable_table.cpp)"
+  variableNamingConvention="structured">
+  <CoSimulation
+    modelIdentifier="VirtualHuman"
+    needsExecutionTool="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canGetAndSetFMUState="true"
+    canSerializeFMUState="true"
+    providesDirectionalDerivatives="false"
+    providesAdjointDerivatives="false"
+    providesPerElementDependencies="false"
+    canHandleVariableCommunicationStepSize="true"
+    maxOutputDerivativeOrder="0"
+    providesIntermediateUpdate="false"
+    mightReturnEarlyFromDoStep="false"
+    canReturnEarlyAfterIntermediateUpdate="false"
+    hasEventMode="false"
+    providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="1"/>
+    <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
+    <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="N/m1.5"/>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/><DisplayUnit name="mm" factor="1000"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/><DisplayUnit name="deg" factor="57.295779513082323"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/><DisplayUnit name="deg/s" factor="57.295779513082323"/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="s/m"><BaseUnit m="-1" s="1"/></Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="Position" quantity="Length" unit="m"/>
+    <Float64Type name="Force" quantity="Force" unit="N"/>
+    <Float64Type name="Energy" quantity="Energy" unit="J"/>
+    <Float64Type name="Torque" quantity="Torque" unit="N.m"/>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: refused calls and values, failed initialization"/>
+    <Category name="logStatusWarning" description="Warnings: a step discarded (integration failed), a QP fallback"/>
+    <Category name="logEvents" description="Lifecycle: instantiation, initialization, reset, FMU states"/>
+    <Category name="logAll" description="Every call"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="226" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="com.kp" valueReference="0" description="CoM task stiffness (high priority); at most 2e4: sqrt(kp / 70 kg) = 17 rad/s, well inside what a 10 ms control period tracks" causality="parameter" variability="tunable" initial="exact" unit="N/m" min="0" max="2e+04" start="1e+03"/>
+    <Float64 name="com.kd" valueReference="1" description="CoM task damping; at most 5e3: damping ratio 2 at the largest com.kp" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" max="5e+03" start="5e+02"/>
+    <Float64 name="hand.kp" valueReference="2" description="Hand task translational stiffness (low priority; ICRA 2011: 400); at most 1e4, 25 times the paper's" causality="parameter" variability="tunable" initial="exact" unit="N/m" min="0" max="1e+04" start="4e+02"/>
+    <Float64 name="hand.kd" valueReference="3" description="Hand task translational damping (ICRA 2011: 40); at most 1e3" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" max="1e+03" start="4e+01"/>
+    <Float64 name="hand.kp_rot" valueReference="4" description="Hand task rotational stiffness (ICRA 2011: 2); at most 100, 50 times the paper's" causality="parameter" variability="tunable" initial="exact" unit="N.m/rad" min="0" max="1e+02" start="2"/>
+    <Float64 name="hand.kd_rot" valueReference="5" description="Hand task rotational damping (ICRA 2011: 0.1); at most 10" causality="parameter" variability="tunable" initial="exact" unit="N.m.s/rad" min="0" max="1e+01" start="0.1"/>
+    <Float64 name="waist.kp" valueReference="6" description="Waist (pelvis orientation) task stiffness; at most 2e3: about 40 rad/s on the trunk, inside what the control period tracks" causality="parameter" variability="tunable" initial="exact" unit="N.m/rad" min="0" max="2e+03" start="1e+02"/>
+    <Float64 name="waist.kd" valueReference="7" description="Waist task damping; at most 200" causality="parameter" variability="tunable" initial="exact" unit="N.m.s/rad" min="0" max="2e+02" start="1e+01"/>
+    <Float64 name="weight.com" valueReference="8" description="QP weight of the CoM task (ICRA 2011: 1e4); the range spans the paper's value by decades and keeps the QP's conditioning workable" causality="parameter" variability="tunable" initial="exact" unit="1" min="1" max="1e+06" start="1e+04"/>
+    <Float64 name="weight.hand" valueReference="9" description="QP weight of each hand task (ICRA 2011: 2000); the range spans the paper's value by decades and keeps the QP's conditioning workable" causality="parameter" variability="tunable" initial="exact" unit="1" min="0.1" max="1e+05" start="2e+03"/>
+    <Float64 name="weight.waist" valueReference="10" description="QP weight of the waist task (ICRA 2011: 1000); the range spans the paper's value by decades and keeps the QP's conditioning workable" causality="parameter" variability="tunable" initial="exact" unit="1" min="0.1" max="1e+05" start="1e+03"/>
+    <Float64 name="weight.contact" valueReference="11" description="QP weight of the contact forces (ICRA 2011: 1); the range spans the paper's value by decades and keeps the QP's conditioning workable" causality="parameter" variability="tunable" initial="exact" unit="1" min="0.001" max="1e+03" start="1"/>
+    <Float64 name="weight.gravity" valueReference="12" description="QP weight of the root's gravity term (ICRA 2011: 1e5); the range spans the paper's value by decades and keeps the QP's conditioning workable" causality="parameter" variability="tunable" initial="exact" unit="1" min="1e+02" max="1e+07" start="1e+05"/>
+    <Float64 name="domain.radius" valueReference="13" description="Radius of the CoM's admissible sphere around its target (motion constraint); 5 mm to 0.5 m, beyond which the CoM would leave the feet behind" causality="parameter" variability="tunable" initial="exact" declaredType="Position" min="0.005" max="0.5" start="0.05"/>
+    <Float64 name="contact.margin" valueReference="14" description="Least normal component of each friction-cone face in the QP; at most 50 N, below a corner's share of body weight (86 N)" causality="parameter" variability="tunable" initial="exact" declaredType="Force" min="0" max="5e+01" start="5"/>
+    <Float64 name="contact.mu" valueReference="15" description="Foot-ground friction coefficient (plant and QP; ICRA 2011: 1.0); 0.05 (ice) to 2 (rubber on rough concrete)" causality="parameter" variability="fixed" initial="exact" unit="1" min="0.05" max="2" start="1"/>
+    <Float64 name="contact.stiffness" valueReference="16" description="Hunt-Crossley contact stiffness k in f = k d^1.5 (1 + 1.5 c d'); 1e5 (a soft mat: 9 mm under a corner's share of weight) to 1e8 (0.1 mm)" causality="parameter" variability="fixed" initial="exact" unit="N/m1.5" min="1e+05" max="1e+08" start="4.7e+06"/>
+    <Float64 name="contact.damping" valueReference="17" description="Hunt-Crossley contact damping c; at most 10 s/m, beyond the softest materials' Hunt-Crossley damping" causality="parameter" variability="fixed" initial="exact" unit="s/m" min="0" max="1e+01" start="2"/>
+    <Float64 name="contact.body.stiffness" valueReference="18" description="Hunt-Crossley stiffness of the body's collision spheres (trunk, limbs, head, hands) against the ground; damping and friction as the soles'; 1e5 to 1e8, as the soles'" causality="parameter" variability="fixed" initial="exact" unit="N/m1.5" min="1e+05" max="1e+08" start="2e+06"/>
+    <Float64 name="fall.duration" valueReference="19" description="How long the pelvis must stay below its threshold, or the body other than the soles carry ground load, for a fall (status.fallen)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" max="1e+01" start="0.2"/>
+    <Boolean name="control.relax_when_fallen" valueReference="20" description="Once fallen, stop balancing and reaching: the joints are only damped, and the body comes to rest (qp.status 3)" causality="parameter" variability="tunable" initial="exact" start="true"/>
+    <Float64 name="control.period" valueReference="21" description="Control period: torques are held between control instants (ROBIO 2011: 0.01); 1 ms (a 1 kHz servo) to 50 ms (slower than human reflexes), which bounds the controller's work per simulated second" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.001" max="0.05" start="0.01"/>
+    <Float64 name="posture.frequency" valueReference="22" description="Natural frequency of the weak joint posture task; at most 20 rad/s: a weak task, inside what the control period tracks" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="0" max="2e+01" start="4"/>
+    <Float64 name="solver.rtol" valueReference="23" description="CVODE relative tolerance (fmi2SetupExperiment's tolerance, if given, replaces it); the default keeps S1's CoM within 3e-5 m of a run at 1e-10; 1e-10 to 1e-2 (a tolerance from fmi2SetupExperiment outside it is clamped to it, with a warning)" causality="parameter" variability="fixed" initial="exact" unit="1" min="1e-10" max="0.01" start="0.0001"/>
+    <Float64 name="solver.atol" valueReference="24" description="CVODE absolute tolerance of positions in m and rad (velocities: 100 times it; joint coordinates scaled by sqrt(1 kg m^2 / their inertia)); 1e-12 to 1e-3" causality="parameter" variability="fixed" initial="exact" unit="1" min="1e-12" max="0.001" start="1e-06"/>
+    <Int32 name="solver.max_steps" valueReference="25" description="CVODE steps allowed per control period (200 to 20000): a period that needs more is discarded (fmi2Discard) instead of running on, which bounds the work of any fmi2DoStep (standing needs 2-6 steps per period after the first ones, a landing over 400)" causality="parameter" variability="fixed" initial="exact" min="200" max="20000" start="20000"/>
+    <Int32 name="qp.solver" valueReference="26" description="QP engine of the controller: 1 = dual active set (DAQP, the default; hot-started from the last period's working set), 2 = SQP (NLopt's SLSQP; about 30 times slower)" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
+    <String name="model.urdf" valueReference="27" description="Path of the body's URDF, a readable regular file of at most 16 MiB (no FIFO or device); empty: the URDF in the FMU's resources" causality="parameter" variability="fixed" initial="exact">
+      <Start value=""/>
+    </String>
+    <Float64 name="model.mass" valueReference="28" description="Total mass of the body" causality="calculatedParameter" variability="fixed" initial="calculated" unit="kg"/>
+    <Float64 name="model.shoulder_height" valueReference="29" description="Height of the left shoulder joint in the standing pose (the scenarios' target height)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.com.x" valueReference="30" description="CoM in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.com.y" valueReference="31" description="CoM in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.com.z" valueReference="32" description="CoM in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.lhand.x" valueReference="33" description="Left hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.lhand.y" valueReference="34" description="Left hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.lhand.z" valueReference="35" description="Left hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.rhand.x" valueReference="36" description="Right hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.rhand.y" valueReference="37" description="Right hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.rhand.z" valueReference="38" description="Right hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="target.com.x" valueReference="39" description="CoM target (high priority task), world frame; within 1 m of the feet horizontally, 0.3 m (a deep squat) to 1.5 m high" causality="input" variability="continuous" declaredType="Position" min="-1" max="1" start="0.001341570300652279"/>
+    <Float64 name="target.com.y" valueReference="40" description="CoM target (high priority task), world frame; within 1 m of the feet horizontally, 0.3 m (a deep squat) to 1.5 m high" causality="input" variability="continuous" declaredType="Position" min="-1" max="1" start="-7.33540212698764e-18"/>
+    <Float64 name="target.com.z" valueReference="41" description="CoM target (high priority task), world frame; within 1 m of the feet horizontally, 0.3 m (a deep squat) to 1.5 m high" causality="input" variability="continuous" declaredType="Position" min="0.3" max="1.5" start="0.9914529460059096"/>
+    <Float64 name="target.lhand.x" valueReference="42" description="Left hand target (low priority task), world frame; within 3 m of the feet horizontally (the paper's out-of-reach targets are 2 m away), -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-3" max="3" start="0.04690586656843834"/>
+    <Float64 name="target.lhand.y" valueReference="43" description="Left hand target (low priority task), world frame; within 3 m of the feet horizontally (the paper's out-of-reach targets are 2 m away), -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-3" max="3" start="0.18"/>
+    <Float64 name="target.lhand.z" valueReference="44" description="Left hand target (low priority task), world frame; within 3 m of the feet horizontally (the paper's out-of-reach targets are 2 m away), -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-0.5" max="3" start="0.8357590041578018"/>
+    <Float64 name="target.rhand.x" valueReference="45" description="Right hand target (low priority task), world frame; within 3 m of the feet horizontally, -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-3" max="3" start="0.04690586656843834"/>
+    <Float64 name="target.rhand.y" valueReference="46" description="Right hand target (low priority task), world frame; within 3 m of the feet horizontally, -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-3" max="3" start="-0.18"/>
+    <Float64 name="target.rhand.z" valueReference="47" description="Right hand target (low priority task), world frame; within 3 m of the feet horizontally, -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-0.5" max="3" start="0.8357590041578018"/>
+    <Boolean name="constraint.enabled" valueReference="48" description="Energy-based motion constraint on the low-priority targets (eq. 13-17)" causality="input" variability="discrete" start="true"/>
+    <Float64 name="com.x" valueReference="49" description="Centre of mass (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="com.y" valueReference="50" description="Centre of mass (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="com.z" valueReference="51" description="Centre of mass (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="com.vx" valueReference="52" description="Centre of mass velocity (vx)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="com.vy" valueReference="53" description="Centre of mass velocity (vy)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="com.vz" valueReference="54" description="Centre of mass velocity (vz)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="com.distance" valueReference="55" description="Distance of the CoM from its target" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="lhand.x" valueReference="56" description="Left hand position (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="lhand.y" valueReference="57" description="Left hand position (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="lhand.z" valueReference="58" description="Left hand position (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="rhand.x" valueReference="59" description="Right hand position (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="rhand.y" valueReference="60" description="Right hand position (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="rhand.z" valueReference="61" description="Right hand position (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="energy.kinetic" valueReference="62" description="Kinetic energy E = 1/2 v^T M v" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="energy.U_com" valueReference="63" description="CoM task potential at the control instant (eq. 13)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="energy.U_hands" valueReference="64" description="Low-priority potentials at the original targets, control instant (eq. 13)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="energy.U_hands_constrained" valueReference="65" description="Low-priority potentials at the shrunk targets, control instant (eq. 17)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="energy.theta1" valueReference="66" description="Theta1 = E + U_com at the control instant (eq. 14)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="energy.bound" valueReference="67" description="Bound U_com_max - Theta1 at the control instant (eq. 15)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="energy.balance_error" valueReference="68" description="(E + V)(t) - (E + V)(0) - work of actuators, contacts and stops" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="constraint.alpha" valueReference="69" description="Shrink factor of the low-priority targets (eq. 17)" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Boolean name="constraint.active" valueReference="70" description="The motion constraint shrinks the targets (alpha &lt; 1)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="target.lhand_constrained.x" valueReference="71" description="Left hand target after the constraint (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="target.lhand_constrained.y" valueReference="72" description="Left hand target after the constraint (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="target.lhand_constrained.z" valueReference="73" description="Left hand target after the constraint (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="target.rhand_constrained.x" valueReference="74" description="Right hand target after the constraint (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="target.rhand_constrained.y" valueReference="75" description="Right hand target after the constraint (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="target.rhand_constrained.z" valueReference="76" description="Right hand target after the constraint (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="force.lhand.norm" valueReference="77" description="Norm of the optimal left hand task force (QP)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Float64 name="force.rhand.norm" valueReference="78" description="Norm of the optimal right hand task force (QP)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Float64 name="force.com.norm" valueReference="79" description="Norm of the optimal CoM task force (QP)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Float64 name="tau" valueReference="80" description="Joint torques (39), held over the control period (eq. 5)" causality="output" variability="continuous" initial="calculated" declaredType="Torque">
+      <Dimension start="39"/>
+    </Float64>
+    <Float64 name="q" valueReference="119" description="Configuration (46): root position in m (1-3), root orientation quaternion x, y, z, w (4-7), joint angles in rad (8-46), depth-first URDF order" causality="output" variability="continuous" initial="calculated">
+      <Dimension start="46"/>
+    </Float64>
+    <Float64 name="v" valueReference="165" description="Velocity (45): root linear velocity in m/s, root frame (1-3), root angular velocity in rad/s, root frame (4-6), joint velocities in rad/s (7-45)" causality="output" variability="continuous" initial="calculated">
+      <Dimension start="45"/>
+    </Float64>
+    <Float64 name="contact.fn" valueReference="210" description="Normal force at the 8 sole corners (1-4 left, 5-8 right)" causality="output" variability="continuous" initial="calculated" declaredType="Force">
+      <Dimension start="8"/>
+    </Float64>
+    <Float64 name="contact.slip_max" valueReference="218" description="Largest tangential travel of a sole corner since its touchdown" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="contact.body.fn_total" valueReference="219" description="Sum of the ground's normal forces on the body other than the soles (trunk, limbs, head, hands)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Int32 name="contact.body.count" valueReference="220" description="How many of the body's collision spheres touch the ground" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="contact.depth_max" valueReference="221" description="The deepest any contact point (sole corner or sphere) is below the ground now" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Boolean name="status.fallen" valueReference="222" description="The VH has fallen: the pelvis below 0.45 m, or the body other than the soles carrying more than 20 N, for fall.duration; latched" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="status.fall_time" valueReference="223" description="When the condition that made it a fall began; -1 until status.fallen" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Boolean name="status.com_in_domain" valueReference="224" description="The CoM is inside its admissible sphere" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="qp.status" valueReference="225" description="QP of the control instant: 0 solved, 1 inaccurate, 2 failed (fallback: gravity compensation), 3 not run (fallen, control.relax_when_fallen)" causality="output" variability="discrete" initial="calculated"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="49" dependencies=""/>
+    <Output valueReference="50" dependencies=""/>
+    <Output valueReference="51" dependencies=""/>
+    <Output valueReference="52" dependencies=""/>
+    <Output valueReference="53" dependencies=""/>
+    <Output valueReference="54" dependencies=""/>
+    <Output valueReference="55" dependencies="39 40 41"/>
+    <Output valueReference="56" dependencies=""/>
+    <Output valueReference="57" dependencies=""/>
+    <Output valueReference="58" dependencies=""/>
+    <Output valueReference="59" dependencies=""/>
+    <Output valueReference="60" dependencies=""/>
+    <Output valueReference="61" dependencies=""/>
+    <Output valueReference="62" dependencies=""/>
+    <Output valueReference="63" dependencies="39 40 41"/>
+    <Output valueReference="64" dependencies="42 43 44 45 46 47"/>
+    <Output valueReference="65" dependencies="39 40 41 42 43 44 45 46 47 48"/>
+    <Output valueReference="66" dependencies="39 40 41"/>
+    <Output valueReference="67" dependencies="39 40 41"/>
+    <Output valueReference="68" dependencies=""/>
+    <Output valueReference="69" dependencies="39 40 41 42 43 44 45 46 47 48"/>
+    <Output valueReference="70" dependencies="39 40 41 42 43 44 45 46 47 48"/>
+    <Output valueReference="71" dependencies="39 40 41 42 43 44 45 46 47 48"/>
+    <Output valueReference="72" dependencies="39 40 41 42 43 44 45 46 47 48"/>
+    <Output valueReference="73" dependencies="39 40 41 42 43 44 45 46 47 48"/>
+    <Output valueReference="74" dependencies="39 40 41 42 43 44 45 46 47 48"/>
+    <Output valueReference="75" dependencies="39 40 41 42 43 44 45 46 47 48"/>
+    <Output valueReference="76" dependencies="39 40 41 42 43 44 45 46 47 48"/>
+    <Output valueReference="77" dependencies="39 40 41 42 43 44 45 46 47 48"/>
+    <Output valueReference="78" dependencies="39 40 41 42 43 44 45 46 47 48"/>
+    <Output valueReference="79" dependencies="39 40 41 42 43 44 45 46 47 48"/>
+    <Output valueReference="80" dependencies="39 40 41 42 43 44 45 46 47 48"/>
+    <Output valueReference="119" dependencies=""/>
+    <Output valueReference="165" dependencies=""/>
+    <Output valueReference="210" dependencies=""/>
+    <Output valueReference="218" dependencies=""/>
+    <Output valueReference="219" dependencies=""/>
+    <Output valueReference="220" dependencies=""/>
+    <Output valueReference="221" dependencies=""/>
+    <Output valueReference="222" dependencies=""/>
+    <Output valueReference="223" dependencies=""/>
+    <Output valueReference="224" dependencies="39 40 41"/>
+    <Output valueReference="225" dependencies="39 40 41 42 43 44 45 46 47 48"/>
+    <InitialUnknown valueReference="28"/>
+    <InitialUnknown valueReference="29"/>
+    <InitialUnknown valueReference="30"/>
+    <InitialUnknown valueReference="31"/>
+    <InitialUnknown valueReference="32"/>
+    <InitialUnknown valueReference="33"/>
+    <InitialUnknown valueReference="34"/>
+    <InitialUnknown valueReference="35"/>
+    <InitialUnknown valueReference="36"/>
+    <InitialUnknown valueReference="37"/>
+    <InitialUnknown valueReference="38"/>
+    <InitialUnknown valueReference="49"/>
+    <InitialUnknown valueReference="50"/>
+    <InitialUnknown valueReference="51"/>
+    <InitialUnknown valueReference="52"/>
+    <InitialUnknown valueReference="53"/>
+    <InitialUnknown valueReference="54"/>
+    <InitialUnknown valueReference="55"/>
+    <InitialUnknown valueReference="56"/>
+    <InitialUnknown valueReference="57"/>
+    <InitialUnknown valueReference="58"/>
+    <InitialUnknown valueReference="59"/>
+    <InitialUnknown valueReference="60"/>
+    <InitialUnknown valueReference="61"/>
+    <InitialUnknown valueReference="62"/>
+    <InitialUnknown valueReference="63"/>
+    <InitialUnknown valueReference="64"/>
+    <InitialUnknown valueReference="65"/>
+    <InitialUnknown valueReference="66"/>
+    <InitialUnknown valueReference="67"/>
+    <InitialUnknown valueReference="68"/>
+    <InitialUnknown valueReference="69"/>
+    <InitialUnknown valueReference="70"/>
+    <InitialUnknown valueReference="71"/>
+    <InitialUnknown valueReference="72"/>
+    <InitialUnknown valueReference="73"/>
+    <InitialUnknown valueReference="74"/>
+    <InitialUnknown valueReference="75"/>
+    <InitialUnknown valueReference="76"/>
+    <InitialUnknown valueReference="77"/>
+    <InitialUnknown valueReference="78"/>
+    <InitialUnknown valueReference="79"/>
+    <InitialUnknown valueReference="80"/>
+    <InitialUnknown valueReference="119"/>
+    <InitialUnknown valueReference="165"/>
+    <InitialUnknown valueReference="210"/>
+    <InitialUnknown valueReference="218"/>
+    <InitialUnknown valueReference="219"/>
+    <InitialUnknown valueReference="220"/>
+    <InitialUnknown valueReference="221"/>
+    <InitialUnknown valueReference="222"/>
+    <InitialUnknown valueReference="223"/>
+    <InitialUnknown valueReference="224"/>
+    <InitialUnknown valueReference="225"/>
+  </ModelStructure>
+</fmiModelDescription>
