@@ -1,10 +1,13 @@
-"""Locating VirtualHuman.fmu, reading its model description, and the URDF it simulates."""
+"""Locating VirtualHuman.fmu (or VirtualHuman-fmi3.fmu), reading its model description, and the
+URDF it simulates."""
 from __future__ import annotations
 
 import functools
 import os
 import zipfile
 from pathlib import Path
+
+import numpy as np
 
 # This file is examples/vhfmu/fmu_file.py.
 REPO = Path(__file__).resolve().parents[2]
@@ -39,6 +42,33 @@ def model_description(path: str | os.PathLike | None = None):
 def variables(md) -> dict:
     """Name -> fmpy ModelVariable."""
     return {v.name: v for v in md.modelVariables}
+
+
+def is_fmi3(md) -> bool:
+    """VirtualHuman-fmi3.fmu (FMI 3.0: q, v, tau, contact.fn as arrays) rather than the FMI 2.0
+    VirtualHuman.fmu."""
+    return md.fmiVersion.startswith("3")
+
+
+_FMI2_KINDS = {"Float64": "Real", "Int32": "Integer"}
+
+
+def kind(variable) -> str:
+    """The variable's type by FMI 2.0's name (Real, Integer, Boolean, String), for either FMU."""
+    return _FMI2_KINDS.get(variable.type, variable.type)
+
+
+def length(variable) -> int:
+    """How many values the variable holds: an FMI 3.0 array's length, else 1."""
+    return int(np.prod([int(d.start) for d in variable.dimensions])) if variable.dimensions else 1
+
+
+def scalar_names(variable) -> list:
+    """The FMI 2.0 names of the values a variable holds: "tau[1]".."tau[39]" for FMI 3.0's
+    array tau, [name] for a scalar. Results use these names for either FMU."""
+    if not variable.dimensions:
+        return [variable.name]
+    return [f"{variable.name}[{k}]" for k in range(1, length(variable) + 1)]
 
 
 def open_fmu(path: str | os.PathLike | None, program: str):

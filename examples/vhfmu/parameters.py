@@ -6,6 +6,8 @@ from typing import Iterable, Mapping
 
 import numpy as np
 
+from .fmu_file import kind
+
 
 def parameter_variables(md) -> dict:
     """The variables a user may set before a run (causality parameter, fixed or tunable)."""
@@ -37,12 +39,12 @@ _TRUE, _FALSE = {"true", "1", "on", "yes"}, {"false", "0", "off", "no"}
 
 def _convert(variable, value):
     """The value as the variable's Python type; ValueError if it does not parse."""
-    if variable.type == "Real":
+    if kind(variable) == "Real":
         converted = float(value)
         if not math.isfinite(converted):
             raise ValueError(f"{value!r} is not a finite number")
         return converted
-    if variable.type in ("Integer", "Enumeration"):
+    if kind(variable) in ("Integer", "Enumeration"):
         if isinstance(value, float) and not value.is_integer():
             raise ValueError(f"{value!r} is not an integer")
         return int(value)
@@ -78,7 +80,7 @@ def validate_parameters(md, overrides: Mapping[str, object], check_range: bool =
         except (TypeError, ValueError) as e:
             raise ValueError(f"bad value {value!r} for parameter '{name}' ({variable.type}): {e}\n"
                              f"{describe_parameters(md)}") from None
-        if check_range and variable.type in ("Real", "Integer"):
+        if check_range and kind(variable) in ("Real", "Integer"):
             lo, hi = _bound(variable, "min"), _bound(variable, "max")
             if (lo is not None and converted < lo) or (hi is not None and converted > hi):
                 raise ValueError(f"value {converted!r} for parameter '{name}' is outside "

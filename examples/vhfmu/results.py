@@ -72,3 +72,13 @@ def _logger_recorder(messages: list):
                                    (message or b"").decode("utf-8", "replace")))
 
     return log
+
+
+def _logger_recorder3(messages: list):
+    """The same for FMI 3.0's callback (environment, status, category, message)."""
+
+    def log(_environment, status, category, message):
+        messages.append(LogMessage(int(status), (category or b"").decode("utf-8", "replace"),
+                                   (message or b"").decode("utf-8", "replace")))
+
+    return log

@@ -7,7 +7,7 @@ from typing import Mapping
 
 import numpy as np
 
-from .fmu_file import variables
+from .fmu_file import scalar_names, variables
 
 OUTPUT_INTERVAL = 0.01  # s; the controller's period, so every control instant is sampled
 SCENARIOS = ("front", "right", "ground")
@@ -75,10 +75,10 @@ def input_signals(targets: Mapping[str, float], constraint: bool, duration: floa
 
 def recorded_names(md) -> list:
     """What a run records, in CSV column order: the inputs, domain.radius, then every output in
-    the model description's order."""
+    the model description's order, by FMI 2.0 names (an FMI 3.0 array's elements as name[k])."""
     names = variables(md)
     missing = [n for n in INPUT_NAMES + RECORDED_PARAMETERS if n not in names]
     if missing:
         raise ValueError(f"the FMU lacks the variables {missing}")
-    outputs = [v.name for v in md.modelVariables if v.causality == "output"]
+    outputs = [n for v in md.modelVariables if v.causality == "output" for n in scalar_names(v)]
     return list(INPUT_NAMES + RECORDED_PARAMETERS) + outputs

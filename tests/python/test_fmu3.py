@@ -326,3 +326,35 @@ def test_only_fmi3_symbols_exported(unzipdir3):
     library = ctypes.CDLL(str(binary))
     library.fmi3GetVersion.restype = ctypes.c_char_p
     assert library.fmi3GetVersion() == b"3.0"
+
+
+# --------------------------------------------------------------------------------------------
+# 7. The examples take either FMU
+
+
+def test_examples_give_the_same_results_with_either_fmu(fmu_file, fmu3_file, repo):
+    import sys
+
+    sys.path.insert(0, str(repo / "examples"))
+    import vhfmu
+
+    pose = vhfmu.read_initial_pose(fmu3_file)
+    assert pose == vhfmu.read_initial_pose(fmu_file)
+    targets = vhfmu.scenario_targets("front", pose)
+
+    def same(a, b):
+        assert a.data.dtype.names == b.data.dtype.names
+        for name in a.data.dtype.names:
+            assert np.array_equal(a.data[name], b.data[name], equal_nan=True), name
+
+    # fmpy.simulate_fmu (run_scenario.py): FMI 3.0's arrays recorded as name[k] columns
+    same(vhfmu.simulate(fmu_file, targets, False, 0.3), vhfmu.simulate(fmu3_file, targets, False, 0.3))
+    # one instance reused (sweep.py's workers)
+    with vhfmu.FmuSession(fmu_file) as s2, vhfmu.FmuSession(fmu3_file) as s3:
+        for constraint in (True, False):
+            same(s2.run(targets, constraint, 0.3), s3.run(targets, constraint, 0.3))
+        # a failed integration: both stop at the same last successful time with the same data
+        few = {"solver.max_steps": 200}
+        r2, r3 = s2.run(targets, False, 3.0, few), s3.run(targets, False, 3.0, few)
+        assert r2.stopped_early and r3.stopped_early
+        same(r2, r3)
