@@ -30,7 +30,7 @@ enum class LogCategory { kError, kWarning, kEvents, kAll };
 // maps them (static_asserts there).
 enum class Status { kOK = 0, kWarning = 1, kDiscard = 2, kError = 3, kFatal = 4 };
 
-// ValueReference and fmi3ValueReference are both 32-bit unsigned.
+// fmi2ValueReference and fmi3ValueReference are both 32-bit unsigned.
 using ValueReference = std::uint32_t;
 
 // The calls the core names in its messages; each glue file says what they are called in its
