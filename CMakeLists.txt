@@ -24,9 +24,7 @@ if(VH_SANITIZE)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED CONFIG)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
-pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+include(${CMAKE_SOURCE_DIR}/cmake/urdfdom.cmake)
 
 set(VH_URDF "${CMAKE_SOURCE_DIR}/model/urdf/virtual_human.urdf")
 

@@ -10,9 +10,10 @@ target_link_libraries(VirtualHuman PRIVATE vh_fmu_interface)
 set_target_properties(VirtualHuman PROPERTIES PREFIX "" OUTPUT_NAME VirtualHuman
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.map
   BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN")
-# Only the fmi2* functions are exported; the C++ runtime and SUNDIALS (static) are linked in and
-# hidden; the shared libraries of NLopt and urdfdom are shipped next to the binary and found
-# through RPATH $ORIGIN (DT_RPATH, which also serves their own dependencies).
+# Only the fmi2* functions are exported. Linked in and hidden: the C++ runtime (libstdc++,
+# libgcc), SUNDIALS, DAQP, urdfdom, console_bridge and TinyXML (static, cmake/urdfdom.cmake), so
+# that the binary needs nothing beyond glibc and NLopt. NLopt's shared library, which needs only
+# glibc, is shipped next to the binary and found through RPATH $ORIGIN.
 target_link_options(VirtualHuman PRIVATE
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.map
   -Wl,--exclude-libs,ALL -Wl,--disable-new-dtags)
@@ -20,9 +21,9 @@ if(NOT VH_SANITIZE)
   target_link_options(VirtualHuman PRIVATE -static-libstdc++ -static-libgcc -Wl,--no-undefined)
 endif()
 
-# The shared libraries the binary needs besides glibc, from the -dev packages' runtime files.
-set(VH_SHIPPED_LIBRARIES libnlopt.so.0 liburdfdom_model.so.3.0 libconsole_bridge.so.1.0
-  libtinyxml.so.2.6.2)
+# The shared library the binary needs besides glibc, from the -dev package's runtime files
+# (Debian has no static NLopt).
+set(VH_SHIPPED_LIBRARIES libnlopt.so.0)
 set(fmu_dir ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman)
 set(fmu_file ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman.fmu)
 set(copy_libraries)

@@ -28,4 +28,6 @@ add_library(vh_model STATIC
   control/controller.cpp
 )
 target_include_directories(vh_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vh_model PUBLIC Eigen3::Eigen vh_solver PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML)
+# urdfdom and TinyXML: the static builds of cmake/urdfdom.cmake, so that the tests parse with the
+# same code as the FMU.
+target_link_libraries(vh_model PUBLIC Eigen3::Eigen vh_solver PRIVATE vh_urdfdom_model vh_tinyxml)

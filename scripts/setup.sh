@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Installs what a fresh machine lacks: Debian's -dev packages, a Python venv (.venv) with the
-# pinned PyPI packages of requirements.txt, and DAQP's sources (the QP engine) from PyPI.
+# pinned PyPI packages of requirements.txt, DAQP's sources (the QP engine) from PyPI, and the
+# Debian source packages of urdfdom, console_bridge and TinyXML (built into the binaries).
 # Idempotent, and quiet when everything is there.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
-debian_packages=(cmake ninja-build g++ pkg-config zip unzip libeigen3-dev libsundials-dev
-  libnlopt-dev liburdfdom-dev libtinyxml-dev libgtest-dev clang-format)
+debian_packages=(cmake ninja-build g++ patch zip unzip libeigen3-dev libsundials-dev libnlopt-dev
+  liburdfdom-headers-dev libgtest-dev clang-format)
 missing=()
 for p in "${debian_packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -53,3 +54,37 @@ if [ "$(sha256sum "$daqp_archive" 2>/dev/null | cut -d' ' -f1)" != "$daqp_sha256
     exit 1
   fi
 fi
+
+# urdfdom, console_bridge and TinyXML: the upstream and Debian tarballs of bookworm's source
+# packages, of exactly the versions of its binary packages (sha256 as in their .dsc files);
+# CMake (cmake/urdfdom.cmake) checks them again, applies Debian's patches and builds static
+# libraries.
+debian_pool=http://deb.debian.org/debian/pool/main
+debian_sources=(
+  "u/urdfdom/urdfdom_3.0.1.orig.tar.xz 1483b56c22c40ffd2e083fb74fbf02716ec7790f6ea692ad26d476fe776f2aac"
+  "u/urdfdom/urdfdom_3.0.1-1.debian.tar.xz 3652a2ad85a39fc9c97f368a377c1690333f38e599d3c3eaedf46c50ba55790d"
+  "c/console-bridge/console-bridge_1.0.1+dfsg2.orig.tar.xz d5ae857cd3bb3d6f6715a4d7a18ced55540ca9ad864e80a8c8258dba12ccf659"
+  "c/console-bridge/console-bridge_1.0.1+dfsg2-3.debian.tar.xz 9c527d787b3219fff919fbb0827d602a2a3865145104ab878ebf8be1ffe75b1b"
+  "t/tinyxml/tinyxml_2.6.2.orig.tar.gz 15bdfdcec58a7da30adc87ac2b078e4417dbe5392f3afb719f9ba6d062645593"
+  "t/tinyxml/tinyxml_2.6.2-6+deb12u1.debian.tar.xz 577ca162ec4db57e0be5f64a8e4813a72dcdab928ef690585f3300387262df78"
+)
+for entry in "${debian_sources[@]}"; do
+  read -r pool_path sha256 <<<"$entry"
+  name=${pool_path##*/}
+  archive="$deps/$name"
+  [ "$(sha256sum "$archive" 2>/dev/null | cut -d' ' -f1)" = "$sha256" ] && continue
+  echo "setup: downloading $name from deb.debian.org into .cache/deps"
+  mkdir -p "$deps"
+  "$venv/bin/python" -c '
+import shutil, sys, urllib.request
+with urllib.request.urlopen(sys.argv[1], timeout=120) as response, open(sys.argv[2], "wb") as out:
+    shutil.copyfileobj(response, out)
+' "$debian_pool/$pool_path" "$archive.part"
+  got=$(sha256sum "$archive.part" | cut -d' ' -f1)
+  if [ "$got" != "$sha256" ]; then
+    rm -f "$archive.part"
+    echo "setup: $name has sha256 $got, expected $sha256" >&2
+    exit 1
+  fi
+  mv "$archive.part" "$archive"
+done
