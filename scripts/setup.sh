@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Installs what a fresh machine lacks: Debian's -dev packages, a Python venv (.venv) with the
 # pinned PyPI packages of requirements.txt, DAQP's sources (the QP engine) from PyPI, and the
-# Debian source packages of urdfdom, console_bridge and TinyXML (built into the binaries).
+# Debian source packages of NLopt, urdfdom, console_bridge and TinyXML (built into the binaries).
 # Idempotent, and quiet when everything is there.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
-debian_packages=(cmake ninja-build g++ patch zip unzip libeigen3-dev libsundials-dev libnlopt-dev
+debian_packages=(cmake ninja-build g++ patch zip unzip libeigen3-dev libsundials-dev
   liburdfdom-headers-dev libgtest-dev clang-format)
 missing=()
 for p in "${debian_packages[@]}"; do
@@ -55,12 +55,14 @@ if [ "$(sha256sum "$daqp_archive" 2>/dev/null | cut -d' ' -f1)" != "$daqp_sha256
   fi
 fi
 
-# urdfdom, console_bridge and TinyXML: the upstream and Debian tarballs of bookworm's source
+# NLopt, urdfdom, console_bridge and TinyXML: the upstream and Debian tarballs of bookworm's source
 # packages, of exactly the versions of its binary packages (sha256 as in their .dsc files);
-# CMake (cmake/urdfdom.cmake) checks them again, applies Debian's patches and builds static
-# libraries.
+# CMake (cmake/debian_source.cmake, nlopt.cmake, urdfdom.cmake) checks them again, applies
+# Debian's patches and builds static libraries.
 debian_pool=http://deb.debian.org/debian/pool/main
 debian_sources=(
+  "n/nlopt/nlopt_2.7.1.orig.tar.gz db88232fa5cef0ff6e39943fc63ab6074208831dc0031cf1545f6ecd31ae2a1a"
+  "n/nlopt/nlopt_2.7.1-5.debian.tar.xz e2130402d3f8c9440c17f793166dcfb3bbc0785141f659b4303f8fe60b2a0153"
   "u/urdfdom/urdfdom_3.0.1.orig.tar.xz 1483b56c22c40ffd2e083fb74fbf02716ec7790f6ea692ad26d476fe776f2aac"
   "u/urdfdom/urdfdom_3.0.1-1.debian.tar.xz 3652a2ad85a39fc9c97f368a377c1690333f38e599d3c3eaedf46c50ba55790d"
   "c/console-bridge/console-bridge_1.0.1+dfsg2.orig.tar.xz d5ae857cd3bb3d6f6715a4d7a18ced55540ca9ad864e80a8c8258dba12ccf659"

@@ -1,7 +1,7 @@
 # Numerical engines: CVODE time integration, the least-distance QP through DAQP (the default) or
 # NLopt's SLSQP.
 find_package(SUNDIALS 6.4 REQUIRED CONFIG)
-find_package(NLopt 2.7 REQUIRED CONFIG)
+include(${CMAKE_SOURCE_DIR}/cmake/nlopt.cmake)
 include(${CMAKE_SOURCE_DIR}/cmake/daqp.cmake)
 
 # Static SUNDIALS, so that the FMU binary loads on machines without SUNDIALS installed.
@@ -32,9 +32,8 @@ set_source_files_properties(daqp_engine.cpp PROPERTIES COMPILE_OPTIONS "${VH_DAQ
 target_include_directories(vh_solver PUBLIC ${CMAKE_SOURCE_DIR})
 # SUNDIALS is public so that callers can compare IntegrationStatus::flag with CV_* constants.
 target_link_libraries(vh_solver PUBLIC Eigen3::Eigen ${VH_SUNDIALS_LIBRARIES})
-# Debian's libnlopt-dev ships only the shared libnlopt.so (no libnlopt.a), so NLopt is linked
-# dynamically: the FMU binary needs libnlopt.so.0 at run time. Public so that callers can compare
-# QpResult::engine_code with the NLOPT_* constants.
+# NLopt, static (cmake/nlopt.cmake). Public so that callers can compare QpResult::engine_code with
+# the NLOPT_* constants.
 target_link_libraries(vh_solver PUBLIC NLopt::nlopt)
 # DAQP is linked statically (its static library goes along wherever vh_solver is linked).
 target_link_libraries(vh_solver PRIVATE vh_daqp)

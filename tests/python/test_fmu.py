@@ -9,8 +9,8 @@
 5. Four instances in four threads give the numbers of four serial runs.
 6. Bad values and calls out of sequence: the right status, a logged message that names what is
    wrong, and an instance that still answers.
-7. The packed binary: every library resolves with an empty LD_LIBRARY_PATH, the shipped one from
-   the FMU itself, no -dev package; only fmi2* symbols exported, all of FMI 2.0's there.
+7. The packed binary: every library resolves with an empty LD_LIBRARY_PATH, none from a -dev
+   package or one of the libraries linked in; only fmi2* symbols exported, all of FMI 2.0's there.
 
 The targets go in as a ONE-row input table (fmu_helpers.input_signal says why: fmpy's
 interpolation between two equal rows is 1 ulp off at some instants, and the closed loop amplifies
@@ -67,8 +67,8 @@ FMI2_FUNCTIONS = (
     # co-simulation
     "SetRealInputDerivatives GetRealOutputDerivatives DoStep CancelStep GetStatus GetRealStatus "
     "GetIntegerStatus GetBooleanStatus GetStringStatus").split()
-# urdfdom, console_bridge and TinyXML are linked in (cmake/urdfdom.cmake).
-SHIPPED_LIBRARIES = ("libnlopt.so.0",)
+# None: NLopt, urdfdom, console_bridge and TinyXML are linked in (cmake/).
+SHIPPED_LIBRARIES = ()
 FORBIDDEN_SYSTEM_LIBRARIES = re.compile(r"sundials|nlopt|urdf|tinyxml|console_bridge|daqp", re.I)
 
 
