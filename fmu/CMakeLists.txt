@@ -5,13 +5,15 @@ target_include_directories(vh_fmu_interface PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vh_fmu_interface PUBLIC vh_model)
 target_compile_definitions(vh_fmu_interface PRIVATE VH_VERSION="${PROJECT_VERSION}")
 
-add_library(VirtualHuman SHARED fmi2_functions.cpp)
+add_library(VirtualHuman SHARED fmi2_functions.cpp runtime_release.cpp)
 target_link_libraries(VirtualHuman PRIVATE vh_fmu_interface)
 set_target_properties(VirtualHuman PROPERTIES PREFIX "" OUTPUT_NAME VirtualHuman
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.map)
 # Only the fmi2* functions are exported. Everything else is linked in and hidden: the C++ runtime
 # (libstdc++, libgcc), SUNDIALS, DAQP, NLopt, urdfdom, console_bridge and TinyXML (static; see
 # cmake/), so that the binary needs nothing beyond glibc and the FMU ships no other library.
+# runtime_release.cpp frees the static C++ runtime's emergency exception pool when the library is
+# unloaded.
 target_link_options(VirtualHuman PRIVATE
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.map -Wl,--exclude-libs,ALL)
 if(NOT VH_SANITIZE)
