@@ -17,7 +17,10 @@ set_target_properties(VirtualHuman PROPERTIES PREFIX "" OUTPUT_NAME VirtualHuman
 target_link_options(VirtualHuman PRIVATE
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.map -Wl,--exclude-libs,ALL)
 if(NOT VH_SANITIZE)
-  target_link_options(VirtualHuman PRIVATE -static-libstdc++ -static-libgcc -Wl,--no-undefined)
+  # libstdc++'s own vtables refer to __cxa_pure_virtual weakly, which alone would leave it for a
+  # host's C++ runtime to supply: --undefined links libstdc++'s definition in (hidden) as well.
+  target_link_options(VirtualHuman PRIVATE -static-libstdc++ -static-libgcc -Wl,--no-undefined
+    -Wl,--undefined=__cxa_pure_virtual)
 endif()
 
 set(fmu_dir ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman)

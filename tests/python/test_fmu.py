@@ -10,7 +10,9 @@
 6. Bad values and calls out of sequence: the right status, a logged message that names what is
    wrong, and an instance that still answers.
 7. The packed binary: every library resolves with an empty LD_LIBRARY_PATH, none from a -dev
-   package or one of the libraries linked in; only fmi2* symbols exported, all of FMI 2.0's there.
+   package or one of the libraries linked in; its dynamic symbol table defines only fmi2*
+   functions (global, default visibility), all of FMI 2.0's there. (test_fmu_binaries.py: glibc
+   only, and no leak per load.)
 
 The targets go in as a ONE-row input table (fmu_helpers.input_signal says why: fmpy's
 interpolation between two equal rows is 1 ulp off at some instants, and the closed loop amplifies
@@ -67,7 +69,8 @@ FMI2_FUNCTIONS = (
     # co-simulation
     "SetRealInputDerivatives GetRealOutputDerivatives DoStep CancelStep GetStatus GetRealStatus "
     "GetIntegerStatus GetBooleanStatus GetStringStatus").split()
-# None: NLopt, urdfdom, console_bridge and TinyXML are linked in (cmake/).
+# None: NLopt, urdfdom, console_bridge and TinyXML are linked in (cmake/); test_fmu_binaries.py
+# checks that the binary needs only glibc.
 SHIPPED_LIBRARIES = ()
 FORBIDDEN_SYSTEM_LIBRARIES = re.compile(r"sundials|nlopt|urdf|tinyxml|console_bridge|daqp", re.I)
 
@@ -869,14 +872,20 @@ def test_packed_binary_resolves_its_libraries(unzipdir):
 
 def test_only_fmi2_symbols_are_exported_and_all_are_there(unzipdir):
     library = Path(unzipdir) / "binaries" / "linux64" / "VirtualHuman.so"
-    nm = subprocess.run(["nm", "-D", "--defined-only", str(library)], capture_output=True,
-                        text=True, check=True)
+    readelf = subprocess.run(["readelf", "-W", "--dyn-syms", str(library)], capture_output=True,
+                             text=True, check=True)
     symbols = set()
-    for line in nm.stdout.splitlines():
+    others = []
+    for line in readelf.stdout.splitlines():
         fields = line.split()
-        if len(fields) == 3:  # address, type, name
-            symbols.add(fields[2])
-    others = sorted(s for s in symbols if not s.startswith("fmi2"))
-    assert not others, f"exported besides fmi2*: {others}"
+        # Num: Value Size Type Bind Vis Ndx Name; defined entries only (UND: imports)
+        if len(fields) < 8 or not fields[0].rstrip(":").isdigit() or fields[6] == "UND":
+            continue
+        kind, bind, visibility, name = fields[3], fields[4], fields[5], fields[7]
+        symbols.add(name)
+        if not (name.startswith("fmi2") and (kind, bind, visibility) == ("FUNC", "GLOBAL",
+                                                                          "DEFAULT")):
+            others.append(f"{name} ({kind} {bind} {visibility})")
+    assert not others, f"exported besides the fmi2* functions: {sorted(others)}"
     missing = sorted(f"fmi2{f}" for f in FMI2_FUNCTIONS if f"fmi2{f}" not in symbols)
     assert not missing, f"FMI 2.0 functions missing: {missing}"
