@@ -60,18 +60,27 @@ fi
 # CMake (cmake/debian_source.cmake, nlopt.cmake, urdfdom.cmake) checks them again, applies
 # Debian's patches and builds static libraries.
 debian_pool=http://deb.debian.org/debian/pool/main
-debian_sources=(
-  "n/nlopt/nlopt_2.7.1.orig.tar.gz db88232fa5cef0ff6e39943fc63ab6074208831dc0031cf1545f6ecd31ae2a1a"
-  "n/nlopt/nlopt_2.7.1-5.debian.tar.xz e2130402d3f8c9440c17f793166dcfb3bbc0785141f659b4303f8fe60b2a0153"
-  "u/urdfdom/urdfdom_3.0.1.orig.tar.xz 1483b56c22c40ffd2e083fb74fbf02716ec7790f6ea692ad26d476fe776f2aac"
-  "u/urdfdom/urdfdom_3.0.1-1.debian.tar.xz 3652a2ad85a39fc9c97f368a377c1690333f38e599d3c3eaedf46c50ba55790d"
-  "c/console-bridge/console-bridge_1.0.1+dfsg2.orig.tar.xz d5ae857cd3bb3d6f6715a4d7a18ced55540ca9ad864e80a8c8258dba12ccf659"
-  "c/console-bridge/console-bridge_1.0.1+dfsg2-3.debian.tar.xz 9c527d787b3219fff919fbb0827d602a2a3865145104ab878ebf8be1ffe75b1b"
-  "t/tinyxml/tinyxml_2.6.2.orig.tar.gz 15bdfdcec58a7da30adc87ac2b078e4417dbe5392f3afb719f9ba6d062645593"
-  "t/tinyxml/tinyxml_2.6.2-6+deb12u1.debian.tar.xz 577ca162ec4db57e0be5f64a8e4813a72dcdab928ef690585f3300387262df78"
+debian_sources=(  # pool path, sha256
+  n/nlopt/nlopt_2.7.1.orig.tar.gz
+    db88232fa5cef0ff6e39943fc63ab6074208831dc0031cf1545f6ecd31ae2a1a
+  n/nlopt/nlopt_2.7.1-5.debian.tar.xz
+    e2130402d3f8c9440c17f793166dcfb3bbc0785141f659b4303f8fe60b2a0153
+  u/urdfdom/urdfdom_3.0.1.orig.tar.xz
+    1483b56c22c40ffd2e083fb74fbf02716ec7790f6ea692ad26d476fe776f2aac
+  u/urdfdom/urdfdom_3.0.1-1.debian.tar.xz
+    3652a2ad85a39fc9c97f368a377c1690333f38e599d3c3eaedf46c50ba55790d
+  c/console-bridge/console-bridge_1.0.1+dfsg2.orig.tar.xz
+    d5ae857cd3bb3d6f6715a4d7a18ced55540ca9ad864e80a8c8258dba12ccf659
+  c/console-bridge/console-bridge_1.0.1+dfsg2-3.debian.tar.xz
+    9c527d787b3219fff919fbb0827d602a2a3865145104ab878ebf8be1ffe75b1b
+  t/tinyxml/tinyxml_2.6.2.orig.tar.gz
+    15bdfdcec58a7da30adc87ac2b078e4417dbe5392f3afb719f9ba6d062645593
+  t/tinyxml/tinyxml_2.6.2-6+deb12u1.debian.tar.xz
+    577ca162ec4db57e0be5f64a8e4813a72dcdab928ef690585f3300387262df78
 )
-for entry in "${debian_sources[@]}"; do
-  read -r pool_path sha256 <<<"$entry"
+for ((i = 0; i < ${#debian_sources[@]}; i += 2)); do
+  pool_path=${debian_sources[i]}
+  sha256=${debian_sources[i + 1]}
   name=${pool_path##*/}
   archive="$deps/$name"
   [ "$(sha256sum "$archive" 2>/dev/null | cut -d' ' -f1)" = "$sha256" ] && continue
