@@ -1,20 +1,21 @@
 #!/usr/bin/env bash
 # Installs what a fresh machine lacks: Debian's -dev packages, a Python venv (.venv) with the
-# pinned PyPI packages of requirements.txt, and DAQP's sources (the QP engine) from PyPI.
+# pinned PyPI packages of requirements.txt, DAQP's sources (the QP engine) from PyPI, and a
+# Debian 12 root of essential packages only (mmdebstrap) for the portability test.
 # Idempotent, and quiet when everything is there.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 debian_packages=(cmake ninja-build g++ pkg-config zip unzip libeigen3-dev libsundials-dev
-  libnlopt-dev liburdfdom-dev libtinyxml-dev libgtest-dev clang-format)
+  libnlopt-dev liburdfdom-dev libtinyxml-dev libgtest-dev clang-format mmdebstrap)
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
 missing=()
 for p in "${debian_packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if ((${#missing[@]})); then
   echo "setup: installing Debian packages: ${missing[*]}"
-  sudo_cmd=()
-  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
   "${sudo_cmd[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
     "${missing[@]}" >/dev/null
@@ -52,4 +53,24 @@ if [ "$(sha256sum "$daqp_archive" 2>/dev/null | cut -d' ' -f1)" != "$daqp_sha256
     echo "setup: $daqp_archive has sha256 $got, expected $daqp_sha256" >&2
     exit 1
   fi
+fi
+
+# The root in which tests/python/test_portability.py runs the FMU (tests/portability/): Debian 12
+# with its essential packages only, so without libstdc++. libc6 depends on libgcc-s1, so every
+# Debian root has libgcc_s.so.1: dpkg is told not to install that file, so that the test shows
+# the FMU needs nothing but glibc. Built once (~30-50 s, ~145 MB) into the git-ignored .cache/,
+# under a temporary name renamed when complete; rebuilt only when the command changes (the stamp
+# holds it).
+essential_root="$root/.cache/debian12-essential"
+essential_cmd=(mmdebstrap --quiet --variant=essential --mode=root
+  "--dpkgopt=path-exclude=*/libgcc_s.so.1" bookworm)
+if [ ! -d "$essential_root" ] ||
+  [ "$(cat "$essential_root.stamp" 2>/dev/null)" != "${essential_cmd[*]}" ]; then
+  echo "setup: building a Debian 12 root of essential packages in .cache/debian12-essential"
+  mkdir -p "$root/.cache"
+  # --one-file-system: an interrupted mmdebstrap may leave /proc or /dev mounted in it
+  "${sudo_cmd[@]}" rm -rf --one-file-system "$essential_root" "$essential_root.tmp"
+  "${sudo_cmd[@]}" "${essential_cmd[@]}" "$essential_root.tmp"
+  "${sudo_cmd[@]}" mv "$essential_root.tmp" "$essential_root"
+  echo "${essential_cmd[*]}" >"$essential_root.stamp"
 fi
