@@ -30,7 +30,15 @@ static const char* const output_names[] = {
     "com.x",         "com.y",         "com.z",         "energy.kinetic", "model.mass",
     "contact.fn[1]", "contact.fn[2]", "contact.fn[3]", "contact.fn[4]",  "contact.fn[5]",
     "contact.fn[6]", "contact.fn[7]", "contact.fn[8]"};
-enum { OUT_COM_X, OUT_COM_Y, OUT_COM_Z, OUT_KINETIC, OUT_MASS, OUT_FN1, OUT_COUNT = 13 };
+enum {
+  OUT_COM_X,
+  OUT_COM_Y,
+  OUT_COM_Z,
+  OUT_KINETIC,
+  OUT_MASS,
+  OUT_FN1,
+  OUT_COUNT = sizeof output_names / sizeof output_names[0]
+};
 
 /* The functions the loader calls, resolved with dlsym (member X is fmi2X). */
 typedef struct {
@@ -258,6 +266,7 @@ int main(int argc, char** argv) {
   Fmi2 fmi;
   int i;
 
+  setvbuf(stdout, NULL, _IOLBF, 0); /* what was printed survives a crash inside the FMU */
   if (argc < 2 || argc > 3) {
     fprintf(stderr, "usage: %s FMU_DIR [GUID]\n", argv[0]);
     return 2;
