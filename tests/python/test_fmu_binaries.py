@@ -1,7 +1,7 @@
-"""The shared objects of VirtualHuman.fmu need nothing beyond glibc, and loading them costs nothing
-that unloading does not give back.
+"""The shared objects of VirtualHuman.fmu and VirtualHuman-fmi3.fmu need nothing beyond glibc, and
+loading them costs nothing that unloading does not give back.
 
-1. Every ELF file in the packed FMU's binaries/linux64 (VirtualHuman.so alone: NLopt, urdfdom,
+1. Every ELF file in the packed FMUs' binaries (VirtualHuman.so alone in each: NLopt, urdfdom,
    console_bridge, TinyXML and the C++ runtime are linked in) needs (DT_NEEDED) only glibc's
    libraries, and takes from other objects only glibc's versioned symbols or those of a library
    shipped next to it: no libstdc++.so.6 or libgcc_s.so.1, no symbol a host's C++ runtime could
@@ -45,14 +45,19 @@ HERE = Path(__file__).resolve().parent
 
 
 @pytest.fixture(scope="module")
-def binaries(fmu_file, tmp_path_factory):
-    """The ELF files of the packed FMU's binaries/linux64, extracted."""
-    directory = tmp_path_factory.mktemp("VirtualHuman_binaries")
-    with zipfile.ZipFile(fmu_file) as archive:
-        archive.extractall(directory)
-    linux64 = directory / "binaries" / "linux64"
-    files = sorted(p for p in linux64.iterdir() if p.is_file() and p.read_bytes()[:4] == b"\x7fELF")
-    assert any(p.name == "VirtualHuman.so" for p in files), files
+def binaries(fmu_file, fmu3_file, tmp_path_factory):
+    """The ELF files of both packed FMUs' binaries (FMI 2.0: binaries/linux64; FMI 3.0:
+    binaries/x86_64-linux), extracted."""
+    files = []
+    for fmu, platform in ((fmu_file, "linux64"), (fmu3_file, "x86_64-linux")):
+        directory = tmp_path_factory.mktemp(f"VirtualHuman_binaries_{platform}")
+        with zipfile.ZipFile(fmu) as archive:
+            archive.extractall(directory)
+        folder = directory / "binaries" / platform
+        found = sorted(p for p in folder.iterdir()
+                       if p.is_file() and p.read_bytes()[:4] == b"\x7fELF")
+        assert [p.name for p in found] == ["VirtualHuman.so"], (fmu.name, found)
+        files += found
     return files
 
 
@@ -79,7 +84,7 @@ def dynamic_symbols(path: Path):
 def test_every_shared_object_needs_only_glibc_libraries(binaries):
     for path in binaries:
         libraries = needed(path)
-        print(f"{path.name}: NEEDED {', '.join(libraries)}")
+        print(f"{path.parent.name}/{path.name}: NEEDED {', '.join(libraries)}")
         assert set(libraries) <= GLIBC_LIBRARIES, \
             f"{path.name} needs {sorted(set(libraries) - GLIBC_LIBRARIES)} beyond glibc"
 
