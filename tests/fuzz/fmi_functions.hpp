@@ -1,5 +1,5 @@
 // The FMI 2.0 functions the fuzzer calls, as a table of pointers: either the functions linked
-// into the fuzzer (fmu/fmi2_functions.cpp with the FMU's own code, so that the sanitizer build
+// into the fuzzer (fmu/fmi2/fmi2_functions.cpp with the FMU's own code, so that the sanitizer build
 // covers them) or those of a shared library loaded with dlopen (the packed FMU's binary, the
 // product itself).
 #pragma once
