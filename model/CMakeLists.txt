@@ -26,6 +26,7 @@ add_library(vh_model STATIC
   simulation/cosimulation.cpp
   serialization/snapshot_archive.cpp
   control/motion_constraint.cpp
+  control/priority_levels.cpp
   control/controller.cpp
 )
 target_include_directories(vh_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "dynamics/center_of_mass.hpp"
 #include "dynamics/configuration.hpp"
@@ -46,7 +47,7 @@ QpOptions qpOptions(const ControllerParameters& parameters) {
 // Targets at the current positions: the tasks hold still.
 ControllerTargets held_targets(const Eigen::Vector3d& com, const Eigen::Vector3d& lhand,
                                const Eigen::Vector3d& rhand) {
-  return {com, lhand, rhand};
+  return {com, lhand, rhand, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
 }
 
 // The parts of the QP that change only with the parameters: friction faces (eq. 2c) with the
@@ -91,6 +92,39 @@ bool sameQpConstants(const ControllerParameters& a, const ControllerParameters& 
 
 }  // namespace
 
+Matrix3 rotatedOrientation(const Eigen::Vector3d& rotation, const Matrix3& standing) {
+  const double angle = rotation.norm();
+  if (angle == 0.0) return standing;
+  return axisAngleRotation(rotation / angle, angle) * standing;
+}
+
+TaskEnergies taskEnergies(const Controller& controller, const TaskState& state,
+                          const TaskGoals& goals) {
+  const ControllerParameters& p = controller.params;
+  TaskEnergies e;
+  const auto set = [&](BoundedTask t, double U) { e.U[static_cast<int>(t)] = U; };
+  set(BoundedTask::kCom, 0.5 * p.com_kp * (goals.com - state.com).squaredNorm());  // EB-1
+  e.U_max[static_cast<int>(BoundedTask::kCom)] =
+      0.5 * p.com_kp * p.domain_radius * p.domain_radius;  // isotropic K: the sphere of radius r
+  // EB-2: 1/2 k theta^2, the potential whose negative gradient is the task's moment k log(.)
+  set(BoundedTask::kWaist,
+      0.5 * p.waist_kp * log3(goals.pelvis_orientation * state.pelvis.transpose()).squaredNorm());
+  e.U_max[static_cast<int>(BoundedTask::kWaist)] =
+      0.5 * p.waist_kp * p.waist_domain_angle * p.waist_domain_angle;
+  const auto posture_error = goals.posture - state.joints;
+  set(BoundedTask::kPosture,  // EB-3
+      0.5 * posture_error.dot(controller.posture_gains.stiffness.cwiseProduct(posture_error)));
+  set(BoundedTask::kLhandPosition, 0.5 * p.hand_kp * (goals.lhand - state.lhand.p).squaredNorm());
+  set(BoundedTask::kLhandOrientation,
+      0.5 * p.hand_kp_rot *
+          log3(goals.lhand_orientation * state.lhand.R.transpose()).squaredNorm());
+  set(BoundedTask::kRhandPosition, 0.5 * p.hand_kp * (goals.rhand - state.rhand.p).squaredNorm());
+  set(BoundedTask::kRhandOrientation,
+      0.5 * p.hand_kp_rot *
+          log3(goals.rhand_orientation * state.rhand.R.transpose()).squaredNorm());
+  return e;
+}
+
 Controller::Controller(const Plant& plant_, const ControllerParameters& parameters,
                        const Eigen::VectorXd& y0)
     : plant(plant_),
@@ -98,6 +132,8 @@ Controller::Controller(const Plant& plant_, const ControllerParameters& paramete
       lhand_frame(plant_.model.frameId("lhand")),
       rhand_frame(plant_.model.frameId("rhand")),
       root_frame(plant_.model.frameId(plant_.model.body_names[0])) {
+  const std::string levels_error = taskLevelsError(params.task_levels);
+  if (!levels_error.empty()) throw std::invalid_argument(levels_error);
   const Model& model = plant.model;
   Data data(model);
   const Eigen::VectorXd q = unitQuaternionConfiguration(plant, y0);
@@ -127,6 +163,8 @@ ControllerData::ControllerData(const Controller& controller)
       generalized(Eigen::VectorXd::Zero(controller.plant.model.nv)),
       posture_torque(Eigen::VectorXd::Zero(controller.plant.model.nActuated())) {
   for (auto& J : J_contacts) J = Matrix6x::Zero(6, controller.plant.model.nv);
+  task_state.joints = Eigen::VectorXd::Zero(controller.plant.model.nActuated());
+  task_goals.posture = controller.posture;
   fillQpConstants(controller.params, qp.problem());
   qp_constants_of = controller.params;
 }
@@ -174,43 +212,68 @@ void computeControl(const Controller& controller, ControllerData& data,
 
   // A non-finite target (the FMU rejects them first) must not reach the torques: the hands
   // and the CoM then hold where they are, and the QP is not called (fallback below).
-  const bool targets_finite =
-      targets.com.allFinite() && targets.lhand.allFinite() && targets.rhand.allFinite();
+  const bool targets_finite = targets.allFinite();
   const ControllerTargets& goal =
       targets_finite ? targets : held_targets(dyn.com, lhand.p, rhand.p);
+  const Matrix3& pelvis = dyn.oMi[0].R;
 
-  // Motion constraint (eq. 13-17): the hands and the posture spring are the low-priority set.
-  const LowPriorityTarget low[2] = {{lhand.p, goal.lhand, p.hand_kp},
-                                    {rhand.p, goal.rhand, p.hand_kp}};
+  // Motion constraint (eq. 13-17; with orientations and N levels, docs/energy_bound.md).
+  TaskState& state = data.task_state;
+  state.com = dyn.com;
+  state.lhand = lhand;
+  state.rhand = rhand;
+  state.pelvis = pelvis;
+  state.joints = data.q.tail(n);
+  TaskGoals& goals = data.task_goals;
+  goals.com = goal.com;
+  goals.lhand = goal.lhand;
+  goals.rhand = goal.rhand;
+  goals.lhand_orientation = rotatedOrientation(goal.lhand_rotation, controller.lhand_orientation);
+  goals.rhand_orientation = rotatedOrientation(goal.rhand_rotation, controller.rhand_orientation);
+  goals.pelvis_orientation = controller.pelvis_orientation;
+  goals.posture = controller.posture;
+  out.constraint = motionConstraint(out.kinetic_energy, taskEnergies(controller, state, goals),
+                                    p.task_levels, constraint_enabled);
+  const auto task_alpha = [&](BoundedTask t) {
+    return out.constraint.task_alpha[static_cast<int>(t)];
+  };
+  const double alpha_posture = task_alpha(BoundedTask::kPosture);
   const auto posture_error = controller.posture - data.q.tail(n);
-  const double posture_potential =
-      0.5 * posture_error.dot(controller.posture_gains.stiffness.cwiseProduct(posture_error));
-  out.constraint = motionConstraint(out.kinetic_energy, dyn.com, goal.com, p.com_kp,
-                                    p.domain_radius, low, 2, posture_potential, constraint_enabled);
-  const double alpha = out.constraint.alpha;
   out.lhand = lhand.p;
   out.rhand = rhand.p;
-  out.posture_reference = data.q.tail(n) + alpha * posture_error;
-  out.lhand_constrained = shrunkTarget(low[0], alpha);
-  out.rhand_constrained = shrunkTarget(low[1], alpha);
+  out.posture_reference = data.q.tail(n) + alpha_posture * posture_error;
+  // Shrunk targets (eq. 17 and EB-9): positions along the segment, orientations along the
+  // geodesic toward the current orientation; an alpha of 1 leaves the error as it is.
+  out.com_constrained = shrunkTarget(dyn.com, goal.com, task_alpha(BoundedTask::kCom));
+  out.lhand_constrained = shrunkTarget(lhand.p, goal.lhand, task_alpha(BoundedTask::kLhandPosition));
+  out.rhand_constrained = shrunkTarget(rhand.p, goal.rhand, task_alpha(BoundedTask::kRhandPosition));
+  const Eigen::Vector3d lhand_rotation_error = task_alpha(BoundedTask::kLhandOrientation) *
+                                               log3(goals.lhand_orientation * lhand.R.transpose());
+  const Eigen::Vector3d rhand_rotation_error = task_alpha(BoundedTask::kRhandOrientation) *
+                                               log3(goals.rhand_orientation * rhand.R.transpose());
+  const Eigen::Vector3d waist_error_whole = log3(controller.pelvis_orientation * pelvis.transpose());
+  const Eigen::Vector3d waist_error = task_alpha(BoundedTask::kWaist) * waist_error_whole;
+  out.waist_angle = waist_error_whole.norm();
+  out.lhand_orientation_constrained = rotatedOrientation(lhand_rotation_error, lhand.R);
+  out.rhand_orientation_constrained = rotatedOrientation(rhand_rotation_error, rhand.R);
+  out.pelvis_orientation_constrained = rotatedOrientation(waist_error, pelvis);
 
   // Desired task wrenches, W^d = K delta(H^d, H) - B V with V^d = 0 (eq. 3, 7).
-  const Eigen::Vector3d com_force = p.com_kp * (goal.com - dyn.com) - p.com_kd * out.com_velocity;
+  const Eigen::Vector3d com_force =
+      p.com_kp * (task_alpha(BoundedTask::kCom) * (goal.com - dyn.com)) -
+      p.com_kd * out.com_velocity;
   const auto handWrench = [&](const SE3& hand, const Eigen::Vector3d& target,
-                              const Matrix3& orientation, const Vector6& velocity) {
+                              const Eigen::Vector3d& rotation_error, const Vector6& velocity) {
     Vector6 w;
     w.head<3>() = p.hand_kp * (target - hand.p) - p.hand_kd * velocity.head<3>();
-    w.tail<3>() =
-        p.hand_kp_rot * log3(orientation * hand.R.transpose()) - p.hand_kd_rot * velocity.tail<3>();
+    w.tail<3>() = p.hand_kp_rot * rotation_error - p.hand_kd_rot * velocity.tail<3>();
     return w;
   };
   const Vector6 lhand_wrench =
-      handWrench(lhand, out.lhand_constrained, controller.lhand_orientation, lhand_velocity);
+      handWrench(lhand, out.lhand_constrained, lhand_rotation_error, lhand_velocity);
   const Vector6 rhand_wrench =
-      handWrench(rhand, out.rhand_constrained, controller.rhand_orientation, rhand_velocity);
-  const Eigen::Vector3d waist_moment =
-      p.waist_kp * log3(controller.pelvis_orientation * dyn.oMi[0].R.transpose()) -
-      p.waist_kd * pelvis_rate;
+      handWrench(rhand, out.rhand_constrained, rhand_rotation_error, rhand_velocity);
+  const Eigen::Vector3d waist_moment = p.waist_kp * waist_error - p.waist_kd * pelvis_rate;
 
   lap(mark, timing.constraint);
 
@@ -294,7 +357,8 @@ void computeControl(const Controller& controller, ControllerData& data,
     out.rhand_wrench.setZero();
   }
   // Posture: the spring shrunk with the hands (low priority), the damping whole.
-  data.posture_torque = alpha * controller.posture_gains.stiffness.cwiseProduct(posture_error) -
+  data.posture_torque =
+      alpha_posture * controller.posture_gains.stiffness.cwiseProduct(posture_error) -
                         controller.posture_gains.damping.cwiseProduct(data.v.tail(n));
   out.tau = data.generalized.tail(n) + g.tail(n) + data.posture_torque;
   lap(mark, timing.torques);

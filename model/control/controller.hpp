@@ -21,6 +21,30 @@ struct ControllerTargets {
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   Eigen::Vector3d lhand = Eigen::Vector3d::Zero();
   Eigen::Vector3d rhand = Eigen::Vector3d::Zero();
+  // Hand orientation targets: rotation vectors (rad, world frame) from the standing
+  // orientation, R^d = exp(r) R_0; zero holds the hand as it stands.
+  Eigen::Vector3d lhand_rotation = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rhand_rotation = Eigen::Vector3d::Zero();
+  bool allFinite() const {
+    return com.allFinite() && lhand.allFinite() && rhand.allFinite() &&
+           lhand_rotation.allFinite() && rhand_rotation.allFinite();
+  }
+};
+
+// Where every bounded task stands (TaskState) and where it is told to go (TaskGoals): what
+// the potentials of the energy bound are computed from.
+struct TaskState {
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  SE3 lhand, rhand;
+  Matrix3 pelvis = Matrix3::Identity();
+  Eigen::VectorXd joints;  // actuated joint angles
+};
+struct TaskGoals {
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lhand = Eigen::Vector3d::Zero(), rhand = Eigen::Vector3d::Zero();
+  Matrix3 lhand_orientation = Matrix3::Identity(), rhand_orientation = Matrix3::Identity();
+  Matrix3 pelvis_orientation = Matrix3::Identity();
+  Eigen::VectorXd posture;  // joint angles
 };
 
 // Immutable: the model, the parameters and the references taken from the initial state (hand
@@ -36,6 +60,15 @@ struct Controller {
   JointPostureGains posture_gains;
   ControllerTargets initial_targets;  // the initial CoM and hand positions: standing still
 };
+
+// R^d = exp(r) R_0 (exactly R_0 for r = 0).
+Matrix3 rotatedOrientation(const Eigen::Vector3d& rotation, const Matrix3& standing);
+
+// The bounded tasks' potentials (docs/energy_bound.md, EB-1 to EB-3) and admissible maxima:
+// 1/2 k |X^d - X|^2 for positions, 1/2 k theta^2 with theta = |log(R^d R^T)| for orientations,
+// 1/2 e^T K_posture e for the posture.
+TaskEnergies taskEnergies(const Controller& controller, const TaskState& state,
+                          const TaskGoals& goals);
 
 // QP variable blocks, in order (eq. 2), after the 39 actuated gravity entries are eliminated.
 struct QpLayout {
@@ -53,6 +86,13 @@ struct ControllerOutput {
   MotionConstraintResult constraint;
   Eigen::Vector3d lhand_constrained = Eigen::Vector3d::Zero(),
                   rhand_constrained = Eigen::Vector3d::Zero();
+  // Every task's target after the shrink (the hands' positions above, the posture's
+  // reference below): what the tasks pull toward over the period.
+  Eigen::Vector3d com_constrained = Eigen::Vector3d::Zero();
+  Matrix3 lhand_orientation_constrained = Matrix3::Identity(),
+          rhand_orientation_constrained = Matrix3::Identity(),
+          pelvis_orientation_constrained = Matrix3::Identity();
+  double waist_angle = 0.0;  // |log(R_pelvis^d R_pelvis^T)|, rad: the trunk's lean from upright
   Eigen::Vector3d lhand = Eigen::Vector3d::Zero(),
                   rhand = Eigen::Vector3d::Zero();  // positions now
   Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero();
@@ -88,6 +128,8 @@ struct ControllerData {
   Eigen::VectorXd generalized;  // nv
   Eigen::VectorXd posture_torque;
   ControllerTimings timings;
+  TaskState task_state;  // the bounded tasks now, and their goals (joint vectors sized once)
+  TaskGoals task_goals;
   ControllerParameters qp_constants_of;  // the parameters the QP's constant parts were filled for
 };
 

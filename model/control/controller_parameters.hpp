@@ -3,6 +3,7 @@
 // the reason next to each.
 #pragma once
 
+#include "control/priority_levels.hpp"
 #include "solver/qp_problem.hpp"
 
 namespace vh {
@@ -41,6 +42,13 @@ struct ControllerParameters {
   // (DESIGN.md says to start there).
   double domain_radius = 0.05;  // m
   bool constraint_enabled = true;
+  // Priority levels of the bounded tasks (docs/energy_bound.md), fixed when a controller is
+  // built; the paper's by default: CoM on 1, hands' positions and the posture on 2.
+  TaskLevels task_levels = paperTaskLevels();
+  // Admissible domain of the waist (pelvis orientation) task when it is on a level above
+  // others: its angle from upright stays below this. Ours: 0.1 rad (5.7 deg), about what the
+  // trunk leans in S1 with the paper's levels (it is unbounded there).
+  double waist_domain_angle = 0.1;  // rad
 
   // Contacts in the QP (eq. 2c): linearized friction cone with 4 faces, each face's normal
   // component at least `contact_margin` (ours: 5 N, as DESIGN.md), and mu as the plant's.
@@ -63,7 +71,7 @@ struct ControllerParameters {
 };
 
 // Every tunable field, for snapshots (Archive: SnapshotWriter or SnapshotReader); the period,
-// the posture frequency and the QP engine are fixed when a controller is built.
+// the posture frequency, the task levels and the QP engine are fixed when a controller is built.
 template <class Archive, class Parameters>
 void visitControllerParameters(Archive& a, Parameters& p) {
   a("params.com_kp", p.com_kp);
@@ -80,6 +88,7 @@ void visitControllerParameters(Archive& a, Parameters& p) {
   a("params.weight_contact", p.weight_contact);
   a("params.weight_gravity", p.weight_gravity);
   a("params.domain_radius", p.domain_radius);
+  a("params.waist_domain_angle", p.waist_domain_angle);
   a("params.constraint_enabled", p.constraint_enabled);
   a("params.relax_when_fallen", p.relax_when_fallen);
   a("params.friction", p.friction);

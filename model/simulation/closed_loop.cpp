@@ -117,6 +117,18 @@ void ClosedLoop::visitMemory(Archive& a, Self& self) {
   a("out.U_low_constrained", o.constraint.U_low_constrained);
   a("out.alpha", o.constraint.alpha);
   a("out.active", o.constraint.active);
+  a("out.level_U", o.constraint.level_U);
+  a("out.level_U_constrained", o.constraint.level_U_constrained);
+  a("out.level_theta", o.constraint.level_theta);
+  a("out.level_bound", o.constraint.level_bound);
+  a("out.level_alpha", o.constraint.level_alpha);
+  a("out.levels", o.constraint.levels);
+  a("out.task_alpha", o.constraint.task_alpha);
+  a("out.com_constrained", o.com_constrained);
+  a("out.lhand_orientation_constrained", o.lhand_orientation_constrained);
+  a("out.rhand_orientation_constrained", o.rhand_orientation_constrained);
+  a("out.pelvis_orientation_constrained", o.pelvis_orientation_constrained);
+  a("out.waist_angle", o.waist_angle);
   a("out.lhand_constrained", o.lhand_constrained);
   a("out.rhand_constrained", o.rhand_constrained);
   a("out.lhand", o.lhand);

@@ -11,9 +11,11 @@ add_executable(vh_unit_tests
   cvode_integrator_test.cpp
   least_distance_qp_test.cpp
   closed_loop_state_test.cpp
+  paper_reference_test.cpp
 )
 target_link_libraries(vh_unit_tests PRIVATE vh_model vh_solver GTest::gtest_main)
-target_compile_definitions(vh_unit_tests PRIVATE VH_DEFAULT_URDF="${VH_URDF}")
+target_compile_definitions(vh_unit_tests PRIVATE VH_DEFAULT_URDF="${VH_URDF}"
+  VH_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
 gtest_discover_tests(vh_unit_tests DISCOVERY_TIMEOUT 60)
 
 # malloc is interposed there, which the sanitizers do themselves.

@@ -13,37 +13,122 @@
 namespace vh::test {
 namespace {
 
+// Energies of the bounded tasks from (task, U) pairs, with the CoM's admissible maximum.
+TaskEnergies energiesOf(std::initializer_list<std::pair<BoundedTask, double>> potentials,
+                        double U_com_max, double U_waist_max = 1e300) {
+  TaskEnergies e;
+  for (const auto& [task, U] : potentials) e.U[static_cast<int>(task)] = U;
+  e.U_max[static_cast<int>(BoundedTask::kCom)] = U_com_max;
+  e.U_max[static_cast<int>(BoundedTask::kWaist)] = U_waist_max;
+  return e;
+}
+
 TEST(MotionConstraint, ShrinksAllLowTargetsByOneAlphaToTheBound) {
   const Eigen::Vector3d com(0, 0, 1), com_target(0.01, 0, 1);
-  const LowPriorityTarget low[2] = {{{0, 0.2, 1}, {2, 0.2, 1.4}, 400.0},
-                                    {{0, -0.2, 1}, {2, -0.2, 1.4}, 400.0}};
-  const double E = 0.1;
-  const MotionConstraintResult r =
-      motionConstraint(E, com, com_target, 1000.0, 0.05, low, 2, 0.0, true);
-  EXPECT_NEAR(r.U_com, 0.5 * 1000.0 * 1e-4, 1e-12);
-  EXPECT_NEAR(r.U_com_max, 0.5 * 1000.0 * 0.0025, 1e-12);
-  EXPECT_NEAR(r.bound, r.U_com_max - E - r.U_com, 1e-12);
-  ASSERT_TRUE(r.active);
-  EXPECT_NEAR(r.alpha, std::sqrt(r.bound / r.U_low), 1e-12);
-  EXPECT_NEAR(r.U_low_constrained, r.bound, 1e-12) << "shrunk targets sit exactly on the bound";
-  const Eigen::Vector3d shrunk = shrunkTarget(low[0], r.alpha);
-  EXPECT_NEAR(0.5 * 400.0 * (shrunk - low[0].position).squaredNorm() * 2.0, r.bound, 1e-12);
+  const Eigen::Vector3d lhand(0, 0.2, 1), lhand_target(2, 0.2, 1.4);
+  const Eigen::Vector3d rhand(0, -0.2, 1), rhand_target(2, -0.2, 1.4);
+  const double E = 0.1, k_com = 1000.0, k_hand = 400.0, r = 0.05;
+  const double U_com = 0.5 * k_com * (com_target - com).squaredNorm();
+  const double U_hand = 0.5 * k_hand * (lhand_target - lhand).squaredNorm();
+  const MotionConstraintResult c = motionConstraint(
+      E,
+      energiesOf({{BoundedTask::kCom, U_com},
+                  {BoundedTask::kLhandPosition, U_hand},
+                  {BoundedTask::kRhandPosition, U_hand}},
+                 0.5 * k_com * r * r),
+      paperTaskLevels(), true);
+  EXPECT_NEAR(c.U_com, 0.5 * 1000.0 * 1e-4, 1e-12);
+  EXPECT_NEAR(c.U_com_max, 0.5 * 1000.0 * 0.0025, 1e-12);
+  EXPECT_NEAR(c.bound, c.U_com_max - E - c.U_com, 1e-12);
+  EXPECT_EQ(c.levels, 2);
+  ASSERT_TRUE(c.active);
+  EXPECT_NEAR(c.alpha, std::sqrt(c.bound / c.U_low), 1e-12);
+  EXPECT_EQ(c.level_alpha[0], 1.0) << "the top level is never shrunk";
+  EXPECT_EQ(c.level_alpha[1], c.alpha);
+  EXPECT_NEAR(c.U_low_constrained, c.bound, 1e-12) << "shrunk targets sit exactly on the bound";
+  const Eigen::Vector3d shrunk = shrunkTarget(lhand, lhand_target, c.alpha);
+  EXPECT_NEAR(0.5 * k_hand * (shrunk - lhand).squaredNorm() * 2.0, c.bound, 1e-12);
+  EXPECT_NEAR(c.level_bound[1], 0.0, 1e-12) << "nothing left below the hands";
+  EXPECT_EQ(c.task_alpha[static_cast<int>(BoundedTask::kLhandOrientation)], 1.0)
+      << "orientations stay outside the paper's bound";
 }
 
 TEST(MotionConstraint, InactiveDoneDisabledAndExhausted) {
-  const Eigen::Vector3d c(0, 0, 1);
-  const LowPriorityTarget near[1] = {{{0, 0, 1}, {0.001, 0, 1}, 400.0}};
-  EXPECT_EQ(motionConstraint(0.0, c, c, 1000.0, 0.05, near, 1, 0.0, true).alpha, 1.0)
-      << "within the bound";
-  const LowPriorityTarget done[1] = {{{0, 0, 1}, {0, 0, 1}, 400.0}};
-  EXPECT_EQ(motionConstraint(5.0, c, c, 1000.0, 0.05, done, 1, 0.0, true).alpha, 1.0)
-      << "low tasks done";
-  const LowPriorityTarget far[1] = {{{0, 0, 1}, {2, 0, 1}, 400.0}};
-  EXPECT_EQ(motionConstraint(0.0, c, c, 1000.0, 0.05, far, 1, 0.0, false).alpha, 1.0) << "disabled";
-  const MotionConstraintResult exhausted =
-      motionConstraint(10.0, c, c, 1000.0, 0.05, far, 1, 0.0, true);
+  const TaskLevels paper = paperTaskLevels();
+  const auto hands = [](double U) {
+    return energiesOf({{BoundedTask::kLhandPosition, U}}, 1.25);
+  };
+  EXPECT_EQ(motionConstraint(0.0, hands(0.001), paper, true).alpha, 1.0) << "within the bound";
+  EXPECT_EQ(motionConstraint(5.0, hands(0.0), paper, true).alpha, 1.0) << "low tasks done";
+  EXPECT_EQ(motionConstraint(0.0, hands(800.0), paper, false).alpha, 1.0) << "disabled";
+  const MotionConstraintResult exhausted = motionConstraint(10.0, hands(800.0), paper, true);
   EXPECT_LT(exhausted.bound, 0.0);
   EXPECT_EQ(exhausted.alpha, 0.0) << "no energy left: the hands hold still";
+}
+
+TEST(MotionConstraint, ThreeLevelsShrinkInOrderUnderEveryDomainAbove) {
+  // CoM > waist > hands and posture: the waist is shrunk to keep the CoM's bound, the hands to
+  // keep both the CoM's and the waist's (EB-6 to EB-8).
+  TaskLevels levels = paperTaskLevels();
+  levels[static_cast<int>(BoundedTask::kWaist)] = 2;
+  levels[static_cast<int>(BoundedTask::kLhandPosition)] = 3;
+  levels[static_cast<int>(BoundedTask::kRhandPosition)] = 3;
+  levels[static_cast<int>(BoundedTask::kPosture)] = 3;
+  const double E = 0.05, U_com = 0.2, U_com_max = 1.25, U_waist_max = 0.5;
+  for (double U_waist : {0.1, 3.0}) {
+    const MotionConstraintResult c = motionConstraint(
+        E,
+        energiesOf({{BoundedTask::kCom, U_com},
+                    {BoundedTask::kWaist, U_waist},
+                    {BoundedTask::kLhandPosition, 10.0},
+                    {BoundedTask::kPosture, 0.5}},
+                   U_com_max, U_waist_max),
+        levels, true);
+    EXPECT_EQ(c.levels, 3);
+    EXPECT_NEAR(c.level_theta[0], E + U_com, 1e-15);
+    EXPECT_NEAR(c.level_bound[0], U_com_max - E - U_com, 1e-15);
+    const double alpha2 = U_waist > c.level_bound[0] ? std::sqrt(c.level_bound[0] / U_waist) : 1.0;
+    EXPECT_NEAR(c.level_alpha[1], alpha2, 1e-15);
+    EXPECT_NEAR(c.level_theta[1], E + U_com + alpha2 * alpha2 * U_waist, 1e-15);
+    EXPECT_NEAR(c.level_bound[1], std::min(U_com_max, U_waist_max) - c.level_theta[1], 1e-15);
+    EXPECT_NEAR(c.level_alpha[2], std::sqrt(std::max(c.level_bound[1], 0.0) / 10.5), 1e-15);
+    // Each level's shrunk potentials fit in what the levels above left (EB-10).
+    for (int k = 1; k < 3; ++k)
+      EXPECT_LE(c.level_U_constrained[k], std::max(c.level_bound[k - 1], 0.0) + 1e-15)
+          << "level " << k + 1;
+    if (U_waist == 0.1) {
+      // Nothing shrunk above the hands: every level's storage under every maximum above it.
+      EXPECT_EQ(c.level_alpha[1], 1.0);
+      for (int k = 0; k < 3; ++k) EXPECT_GE(c.level_bound[k], -1e-15) << "level " << k + 1;
+    } else {
+      // The waist yields to the CoM and ends beyond its own domain: the hands hold still.
+      EXPECT_LT(c.level_alpha[1], 1.0);
+      EXPECT_LT(c.level_bound[1], 0.0);
+      EXPECT_EQ(c.level_alpha[2], 0.0);
+    }
+    EXPECT_EQ(c.task_alpha[static_cast<int>(BoundedTask::kPosture)], c.level_alpha[2]);
+    EXPECT_EQ(c.task_alpha[static_cast<int>(BoundedTask::kWaist)], c.level_alpha[1]);
+    EXPECT_EQ(c.alpha, c.level_alpha.minCoeff());
+    // Unused levels carry the last one's figures.
+    EXPECT_EQ(c.level_theta[4], c.level_theta[2]);
+    EXPECT_EQ(c.level_alpha[4], 1.0);
+  }
+}
+
+TEST(MotionConstraint, LevelsNeedADomainOnLevelOneAndStayInRange) {
+  EXPECT_EQ(taskLevelsError(paperTaskLevels()), "");
+  TaskLevels levels = paperTaskLevels();
+  levels[static_cast<int>(BoundedTask::kCom)] = 2;
+  EXPECT_NE(taskLevelsError(levels).find("level 1 holds neither the CoM"), std::string::npos);
+  levels[static_cast<int>(BoundedTask::kWaist)] = 1;
+  EXPECT_EQ(taskLevelsError(levels), "") << "the waist's admissible angle can carry level 1";
+  levels[static_cast<int>(BoundedTask::kPosture)] = kMaxPriorityLevels + 1;
+  EXPECT_NE(taskLevelsError(levels).find("level.posture = 6"), std::string::npos);
+  const Plant plant(virtualHuman(), PlantParameters());
+  ControllerParameters p;
+  p.task_levels = levels;
+  EXPECT_THROW(Controller(plant, p, Eigen::VectorXd::Zero(plant.layout.size)),
+               std::invalid_argument);
 }
 
 // One closed-loop run per (scenario, constraint), shared by the tests below.
