@@ -1,8 +1,11 @@
 // Runs one of the paper's scenarios in closed loop and writes its time series as CSV.
 //
-//   vh_run_scenario front|right|ground [--no-constraint] [--duration S] [--out FILE]
-//                   [--record-qp FILE] [--urdf FILE] [--rtol R] [--atol A]
-//                   [--qp-solver active-set|slsqp]
+//   vh_run_scenario front|right|ground|palm|upright [--no-constraint] [--duration S]
+//                   [--out FILE] [--record-qp FILE] [--urdf FILE] [--rtol R] [--atol A]
+//                   [--qp-solver active-set|slsqp] [--levels paper|extended]
+//
+// --levels extended: the scenario's task levels of issue 15 (palm: the hands' orientations in
+// the bound; upright: CoM > waist > hands); paper (the default): the paper's two levels.
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -16,9 +19,9 @@
 int main(int argc, char** argv) {
   if (argc < 2 || !vh::scenarioFromName(argv[1])) {
     std::fprintf(stderr,
-                 "usage: %s front|right|ground [--no-constraint] [--duration S] [--out FILE] "
-                 "[--record-qp FILE] [--urdf FILE] [--rtol R] [--atol A] "
-                 "[--qp-solver active-set|slsqp]\n",
+                 "usage: %s front|right|ground|palm|upright [--no-constraint] [--duration S] "
+                 "[--out FILE] [--record-qp FILE] [--urdf FILE] [--rtol R] [--atol A] "
+                 "[--qp-solver active-set|slsqp] [--levels paper|extended]\n",
                  argv[0]);
     return 2;
   }
@@ -26,7 +29,8 @@ int main(int argc, char** argv) {
   options.scenario = *vh::scenarioFromName(argv[1]);
   std::string out_path, qp_path, urdf = VH_DEFAULT_URDF;
   vh::PlantSimulatorOptions integration;
-  vh::ControllerParameters control;
+  bool extended_levels = false;
+  vh::QpEngine qp_engine = vh::ControllerParameters().qp_engine;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
@@ -46,11 +50,19 @@ int main(int argc, char** argv) {
       integration.integrator.atol = std::stod(argv[++i]);
     } else if (arg == "--qp-solver" && has_value) {
       const std::string name = argv[++i];
-      if (!vh::qpEngineFromName(name, control.qp_engine)) {
+      if (!vh::qpEngineFromName(name, qp_engine)) {
         std::fprintf(stderr, "%s: --qp-solver '%s': expected active-set or slsqp\n", argv[0],
                      name.c_str());
         return 2;
       }
+    } else if (arg == "--levels" && has_value) {
+      const std::string name = argv[++i];
+      if (name != "paper" && name != "extended") {
+        std::fprintf(stderr, "%s: --levels '%s': expected paper or extended\n", argv[0],
+                     name.c_str());
+        return 2;
+      }
+      extended_levels = name == "extended";
     } else {
       std::fprintf(stderr, "%s: unknown or incomplete option '%s'\n", argv[0], arg.c_str());
       return 2;
@@ -58,6 +70,9 @@ int main(int argc, char** argv) {
   }
   try {
     const vh::Plant plant(vh::loadUrdfModel(urdf), vh::PlantParameters());
+    vh::ControllerParameters control =
+        vh::scenarioControllerParameters(options.scenario, extended_levels);
+    control.qp_engine = qp_engine;
     vh::ClosedLoop loop(plant, control, integration);
     std::ofstream qp_file;
     if (!qp_path.empty()) {

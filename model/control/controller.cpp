@@ -125,6 +125,34 @@ TaskEnergies taskEnergies(const Controller& controller, const TaskState& state,
   return e;
 }
 
+void fillTaskState(const Controller& controller, const Data& data,
+                   const Eigen::Ref<const Eigen::VectorXd>& q, TaskState& state) {
+  state.com = data.com;
+  state.lhand = data.oMf[controller.lhand_frame];
+  state.rhand = data.oMf[controller.rhand_frame];
+  state.pelvis = data.oMi[0].R;
+  state.joints = q.tail(controller.plant.model.nActuated());
+}
+
+void fillHeldGoals(const ControllerOutput& out, TaskGoals& goals) {
+  goals.com = out.com_constrained;
+  goals.lhand = out.lhand_constrained;
+  goals.rhand = out.rhand_constrained;
+  goals.lhand_orientation = out.lhand_orientation_constrained;
+  goals.rhand_orientation = out.rhand_orientation_constrained;
+  goals.pelvis_orientation = out.pelvis_orientation_constrained;
+  goals.posture = out.posture_reference;
+}
+
+double boundedStorage(const Controller& controller, double kinetic_energy, const TaskState& state,
+                      const TaskGoals& goals) {
+  const TaskEnergies energies = taskEnergies(controller, state, goals);
+  double storage = kinetic_energy;
+  for (int t = 0; t < kBoundedTaskCount; ++t)
+    if (controller.params.task_levels[t] != 0) storage += energies.U[t];
+  return storage;
+}
+
 Controller::Controller(const Plant& plant_, const ControllerParameters& parameters,
                        const Eigen::VectorXd& y0)
     : plant(plant_),
@@ -219,11 +247,7 @@ void computeControl(const Controller& controller, ControllerData& data,
 
   // Motion constraint (eq. 13-17; with orientations and N levels, docs/energy_bound.md).
   TaskState& state = data.task_state;
-  state.com = dyn.com;
-  state.lhand = lhand;
-  state.rhand = rhand;
-  state.pelvis = pelvis;
-  state.joints = data.q.tail(n);
+  fillTaskState(controller, dyn, data.q, state);
   TaskGoals& goals = data.task_goals;
   goals.com = goal.com;
   goals.lhand = goal.lhand;
@@ -245,13 +269,16 @@ void computeControl(const Controller& controller, ControllerData& data,
   // Shrunk targets (eq. 17 and EB-9): positions along the segment, orientations along the
   // geodesic toward the current orientation; an alpha of 1 leaves the error as it is.
   out.com_constrained = shrunkTarget(dyn.com, goal.com, task_alpha(BoundedTask::kCom));
-  out.lhand_constrained = shrunkTarget(lhand.p, goal.lhand, task_alpha(BoundedTask::kLhandPosition));
-  out.rhand_constrained = shrunkTarget(rhand.p, goal.rhand, task_alpha(BoundedTask::kRhandPosition));
+  out.lhand_constrained =
+      shrunkTarget(lhand.p, goal.lhand, task_alpha(BoundedTask::kLhandPosition));
+  out.rhand_constrained =
+      shrunkTarget(rhand.p, goal.rhand, task_alpha(BoundedTask::kRhandPosition));
   const Eigen::Vector3d lhand_rotation_error = task_alpha(BoundedTask::kLhandOrientation) *
                                                log3(goals.lhand_orientation * lhand.R.transpose());
   const Eigen::Vector3d rhand_rotation_error = task_alpha(BoundedTask::kRhandOrientation) *
                                                log3(goals.rhand_orientation * rhand.R.transpose());
-  const Eigen::Vector3d waist_error_whole = log3(controller.pelvis_orientation * pelvis.transpose());
+  const Eigen::Vector3d waist_error_whole =
+      log3(controller.pelvis_orientation * pelvis.transpose());
   const Eigen::Vector3d waist_error = task_alpha(BoundedTask::kWaist) * waist_error_whole;
   out.waist_angle = waist_error_whole.norm();
   out.lhand_orientation_constrained = rotatedOrientation(lhand_rotation_error, lhand.R);
@@ -359,7 +386,7 @@ void computeControl(const Controller& controller, ControllerData& data,
   // Posture: the spring shrunk with the hands (low priority), the damping whole.
   data.posture_torque =
       alpha_posture * controller.posture_gains.stiffness.cwiseProduct(posture_error) -
-                        controller.posture_gains.damping.cwiseProduct(data.v.tail(n));
+      controller.posture_gains.damping.cwiseProduct(data.v.tail(n));
   out.tau = data.generalized.tail(n) + g.tail(n) + data.posture_torque;
   lap(mark, timing.torques);
 }

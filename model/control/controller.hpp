@@ -70,6 +70,11 @@ Matrix3 rotatedOrientation(const Eigen::Vector3d& rotation, const Matrix3& stand
 TaskEnergies taskEnergies(const Controller& controller, const TaskState& state,
                           const TaskGoals& goals);
 
+// The tasks' state from kinematics already computed in `data` (forwardKinematics and
+// updateFramePlacements at q, and the CoM).
+void fillTaskState(const Controller& controller, const Data& data,
+                   const Eigen::Ref<const Eigen::VectorXd>& q, TaskState& state);
+
 // QP variable blocks, in order (eq. 2), after the 39 actuated gravity entries are eliminated.
 struct QpLayout {
   static constexpr int kCom = 0, kLhand = 3, kRhand = 9, kWaist = 15, kContacts = 18, kGravity = 42,
@@ -105,6 +110,14 @@ struct ControllerOutput {
   bool fallback = false;  // the QP failed: gravity compensation with the last feasible forces
   bool relaxed = false;   // the VH has fallen: joint damping only (relax_when_fallen)
 };
+
+// The goals the tasks pulled toward over the period that `out` started: its shrunk targets.
+void fillHeldGoals(const ControllerOutput& out, TaskGoals& goals);
+
+// The storage of every bounded level (the last one's Theta, EB-6) at `state`, with `goals`:
+// E + the potentials of every task on a level >= 1.
+double boundedStorage(const Controller& controller, double kinetic_energy, const TaskState& state,
+                      const TaskGoals& goals);
 
 // Wall time spent in each part of computeControl, summed over calls (for the benchmark).
 struct ControllerTimings {

@@ -46,9 +46,9 @@ struct ControllerParameters {
   // built; the paper's by default: CoM on 1, hands' positions and the posture on 2.
   TaskLevels task_levels = paperTaskLevels();
   // Admissible domain of the waist (pelvis orientation) task when it is on a level above
-  // others: its angle from upright stays below this. Ours: 0.1 rad (5.7 deg), about what the
-  // trunk leans in S1 with the paper's levels (it is unbounded there).
-  double waist_domain_angle = 0.1;  // rad
+  // others: its angle from upright stays below this. Ours: 0.05 rad (2.9 deg); with the
+  // paper's levels (the waist unbounded) the trunk turns 0.017 rad in S1 and 0.078 rad in S2.
+  double waist_domain_angle = 0.05;  // rad
 
   // Contacts in the QP (eq. 2c): linearized friction cone with 4 faces, each face's normal
   // component at least `contact_margin` (ours: 5 N, as DESIGN.md), and mu as the plant's.

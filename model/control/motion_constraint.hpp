@@ -27,13 +27,13 @@ struct TaskEnergies {
 struct MotionConstraintResult {
   // Per level k = 1..kMaxPriorityLevels (entry k - 1); levels beyond the last used one hold no
   // task: alpha 1, theta and bound those of the last.
-  LevelVector level_U = LevelVector::Zero();  // sum of the level's U at its targets
+  LevelVector level_U = LevelVector::Zero();              // sum of the level's U at its targets
   LevelVector level_U_constrained = LevelVector::Zero();  // ... shrunk: alpha_k^2 U_k
   LevelVector level_theta = LevelVector::Zero();  // Theta_k = E + sum_{i<=k} alpha_i^2 U_i (EB-6)
   LevelVector level_bound = LevelVector::Zero();  // B_k = U^max_k - Theta_k, left below k (EB-7)
   LevelVector level_alpha = LevelVector::Ones();  // alpha_k (EB-8); alpha_1 = 1
   int levels = 1;                                 // the highest level that holds a task
-  TaskVector task_alpha = TaskVector::Ones();  // each task's alpha (1 outside the bound)
+  TaskVector task_alpha = TaskVector::Ones();     // each task's alpha (1 outside the bound)
 
   // The paper's figures (two levels: exactly its eq. 13-17).
   double U_com = 0.0;              // 1/2 k_com |X_com^d - X_com|^2

@@ -12,8 +12,8 @@ namespace vh {
 // same floating-point sums as before the levels existed: posture, left hand, right hand).
 enum class BoundedTask : int {
   kCom = 0,
-  kWaist,             // pelvis orientation
-  kPosture,           // the joint posture spring
+  kWaist,    // pelvis orientation
+  kPosture,  // the joint posture spring
   kLhandPosition,
   kLhandOrientation,
   kRhandPosition,

@@ -1,5 +1,6 @@
 #include "simulation/scenario.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <istream>
 #include <ostream>
@@ -13,6 +14,8 @@ std::optional<Scenario> scenarioFromName(const std::string& name) {
   if (name == "front") return Scenario::kFront;
   if (name == "right") return Scenario::kRight;
   if (name == "ground") return Scenario::kGround;
+  if (name == "palm") return Scenario::kPalm;
+  if (name == "upright") return Scenario::kUpright;
   return std::nullopt;
 }
 
@@ -24,6 +27,10 @@ const char* scenarioName(Scenario scenario) {
       return "right";
     case Scenario::kGround:
       return "ground";
+    case Scenario::kPalm:
+      return "palm";
+    case Scenario::kUpright:
+      return "upright";
   }
   return "unknown";
 }
@@ -36,12 +43,18 @@ ControllerTargets scenarioTargets(Scenario scenario, const ClosedLoop& loop) {
   forwardKinematics(model, data, q);
   updateFramePlacements(model, data);
   const double shoulder_height = data.oMf[model.frameId("l_shoulder_flex_link")].p.z();
+  const Eigen::Vector3d right_shoulder = data.oMf[model.frameId("r_shoulder_flex_link")].p;
   ControllerTargets t = c.initial_targets;
   switch (scenario) {
+    case Scenario::kPalm:
+      t.rhand = right_shoulder + Eigen::Vector3d(kPalmReach, 0.0, 0.0);
+      t.rhand_rotation = Eigen::Vector3d(M_PI, 0.0, 0.0);  // 180 deg about the forward axis
+      break;
     case Scenario::kFront:
       t.lhand = {t.com.x() + 2.0, t.lhand.y(), shoulder_height};
       t.rhand = {t.com.x() + 2.0, t.rhand.y(), shoulder_height};
       break;
+    case Scenario::kUpright:
     case Scenario::kRight:
       t.lhand = {t.lhand.x(), -2.0, shoulder_height};
       t.rhand = {t.rhand.x(), -2.0, shoulder_height};
@@ -52,6 +65,38 @@ ControllerTargets scenarioTargets(Scenario scenario, const ClosedLoop& loop) {
       break;
   }
   return t;
+}
+
+ControllerParameters scenarioControllerParameters(Scenario scenario, bool extended) {
+  ControllerParameters p;
+  if (scenario == Scenario::kPalm) {
+    // 5 times the ICRA 2011 rotational stiffness: turning the palm by 180 deg then stores
+    // 1/2 k pi^2 = 49 J, 40 times U_com_max (at the default 2 N m/rad, 9.9 J, and the CoM
+    // moves within 1 cm either way). Damping 2 times the default: more (0.5, 1.0 N m s/rad)
+    // makes the light hand, torqued at 10 ms samples, gain energy between instants (measured:
+    // 0.17 J and 0.47 J per period), which the continuous-time bound cannot see.
+    p.hand_kp_rot = 10.0;
+    p.hand_kd_rot = 0.2;
+  }
+  if (!extended) return p;
+  const auto set = [&](BoundedTask task, int level) {
+    p.task_levels[static_cast<int>(task)] = level;
+  };
+  switch (scenario) {
+    case Scenario::kPalm:
+      set(BoundedTask::kLhandOrientation, 2);
+      set(BoundedTask::kRhandOrientation, 2);
+      break;
+    case Scenario::kUpright:
+      set(BoundedTask::kWaist, 2);
+      set(BoundedTask::kLhandPosition, 3);
+      set(BoundedTask::kRhandPosition, 3);
+      set(BoundedTask::kPosture, 3);
+      break;
+    default:
+      break;
+  }
+  return p;
 }
 
 namespace {
@@ -113,6 +158,7 @@ ScenarioRow sample(ClosedLoop& loop, const ControllerTargets& targets) {
   row.rhand_force = c.rhand_wrench.head<3>().norm();
   row.com_force = c.com_force.norm();
   row.constraint = c.constraint;
+  row.waist_angle = c.waist_angle;
   row.kinetic_energy = c.kinetic_energy;
   row.balance_error = plant.energyBalanceError();
   const PlantData& data = plant.evaluated();
@@ -196,7 +242,11 @@ void writeScenarioCsv(const ScenarioResult& result, std::ostream& out) {
          "energy.bound,energy.balance_error";
   for (int j = 1; j <= kSoleContactCount; ++j) out << ",contact.fn[" << j << "]";
   out << ",contact.slip_max,contact.body.fn_total,contact.body.count,contact.depth_max,"
-         "status.fallen,status.fall_time,qp.status,qp.iterations,qp.stationarity,qp.equality\n";
+         "status.fallen,status.fall_time,qp.status,qp.iterations,qp.stationarity,qp.equality,"
+         "waist.angle";
+  for (const char* figure : {"constraint.alpha", "energy.theta", "energy.bound"})
+    for (int k = 1; k <= kMaxPriorityLevels; ++k) out << ',' << figure << '[' << k << ']';
+  out << '\n';
   out.precision(10);
   for (const ScenarioRow& r : result.rows) {
     out << r.time << ',' << r.com.x() << ',' << r.com.y() << ',' << r.com.z() << ','
@@ -209,7 +259,11 @@ void writeScenarioCsv(const ScenarioResult& result, std::ostream& out) {
     for (double f : r.normal_force) out << ',' << f;
     out << ',' << r.slip_max << ',' << r.body_load << ',' << r.body_contacts << ',' << r.depth_max
         << ',' << r.fallen << ',' << r.fall_time << ',' << r.qp_status << ',' << r.qp_iterations
-        << ',' << r.qp_stationarity << ',' << r.qp_equality << '\n';
+        << ',' << r.qp_stationarity << ',' << r.qp_equality << ',' << r.waist_angle;
+    for (const LevelVector* figures :
+         {&r.constraint.level_alpha, &r.constraint.level_theta, &r.constraint.level_bound})
+      for (int k = 0; k < kMaxPriorityLevels; ++k) out << ',' << (*figures)[k];
+    out << '\n';
   }
 }
 

@@ -12,15 +12,28 @@
 
 namespace vh {
 
-enum class Scenario { kFront, kRight, kGround };
+// S1-S3 are the paper's; S4 and S5 show what issue 15's extensions change (docs/energy_bound.md).
+enum class Scenario { kFront, kRight, kGround, kPalm, kUpright };
 
-std::optional<Scenario> scenarioFromName(const std::string& name);  // "front", "right", "ground"
+// "front", "right", "ground", "palm", "upright"
+std::optional<Scenario> scenarioFromName(const std::string& name);
 const char* scenarioName(Scenario scenario);
 
 // CoM target = the initial CoM. Hands: S1 2.0 m in front at shoulder height; S2 at y = -2.0 m
 // (to the right) at shoulder height; S3 on the ground (z = 0.05 m) 0.35 m in front. Each hand
-// keeps its own initial lateral (S1, S3) or forward (S2) coordinate.
+// keeps its own initial lateral (S1, S3) or forward (S2) coordinate. S4 (palm): the right hand
+// reaches kPalmReach in front of its shoulder at shoulder height and turns its palm by 180 deg
+// about the forward axis; the left hand holds. S5 (upright): S2's targets, which turn the
+// trunk (its lean there is 0.078 rad with the paper's levels).
 ControllerTargets scenarioTargets(Scenario scenario, const ClosedLoop& loop);
+inline constexpr double kPalmReach = 0.45;  // m, within the arm's reach
+
+// The controller's parameters for a scenario: the defaults (S4: stiffer hand rotation, see
+// scenario.cpp), with `extended` the task levels
+// its variant of issue 15 is about. S4: the hands' orientations on level 2 with their
+// positions (orientation in the bound). S5: three levels, CoM > waist (trunk upright) > hands
+// and posture. S1-S3, or `extended` false: the paper's levels.
+ControllerParameters scenarioControllerParameters(Scenario scenario, bool extended);
 
 struct ScenarioRow {
   double time = 0.0;
@@ -28,6 +41,7 @@ struct ScenarioRow {
   double radius = 0.0;
   double lhand_force = 0.0, rhand_force = 0.0, com_force = 0.0;  // optimal task force norms
   MotionConstraintResult constraint;
+  double waist_angle = 0.0;  // the trunk's (pelvis's) lean from upright, rad
   double kinetic_energy = 0.0, balance_error = 0.0;
   std::array<double, kSoleContactCount> normal_force{};
   double slip_max = 0.0;

@@ -12,6 +12,7 @@ add_executable(vh_unit_tests
   least_distance_qp_test.cpp
   closed_loop_state_test.cpp
   paper_reference_test.cpp
+  extended_bound_test.cpp
 )
 target_link_libraries(vh_unit_tests PRIVATE vh_model vh_solver GTest::gtest_main)
 target_compile_definitions(vh_unit_tests PRIVATE VH_DEFAULT_URDF="${VH_URDF}"

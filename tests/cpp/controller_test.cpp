@@ -30,13 +30,13 @@ TEST(MotionConstraint, ShrinksAllLowTargetsByOneAlphaToTheBound) {
   const double E = 0.1, k_com = 1000.0, k_hand = 400.0, r = 0.05;
   const double U_com = 0.5 * k_com * (com_target - com).squaredNorm();
   const double U_hand = 0.5 * k_hand * (lhand_target - lhand).squaredNorm();
-  const MotionConstraintResult c = motionConstraint(
-      E,
-      energiesOf({{BoundedTask::kCom, U_com},
-                  {BoundedTask::kLhandPosition, U_hand},
-                  {BoundedTask::kRhandPosition, U_hand}},
-                 0.5 * k_com * r * r),
-      paperTaskLevels(), true);
+  const MotionConstraintResult c =
+      motionConstraint(E,
+                       energiesOf({{BoundedTask::kCom, U_com},
+                                   {BoundedTask::kLhandPosition, U_hand},
+                                   {BoundedTask::kRhandPosition, U_hand}},
+                                  0.5 * k_com * r * r),
+                       paperTaskLevels(), true);
   EXPECT_NEAR(c.U_com, 0.5 * 1000.0 * 1e-4, 1e-12);
   EXPECT_NEAR(c.U_com_max, 0.5 * 1000.0 * 0.0025, 1e-12);
   EXPECT_NEAR(c.bound, c.U_com_max - E - c.U_com, 1e-12);
@@ -55,9 +55,7 @@ TEST(MotionConstraint, ShrinksAllLowTargetsByOneAlphaToTheBound) {
 
 TEST(MotionConstraint, InactiveDoneDisabledAndExhausted) {
   const TaskLevels paper = paperTaskLevels();
-  const auto hands = [](double U) {
-    return energiesOf({{BoundedTask::kLhandPosition, U}}, 1.25);
-  };
+  const auto hands = [](double U) { return energiesOf({{BoundedTask::kLhandPosition, U}}, 1.25); };
   EXPECT_EQ(motionConstraint(0.0, hands(0.001), paper, true).alpha, 1.0) << "within the bound";
   EXPECT_EQ(motionConstraint(5.0, hands(0.0), paper, true).alpha, 1.0) << "low tasks done";
   EXPECT_EQ(motionConstraint(0.0, hands(800.0), paper, false).alpha, 1.0) << "disabled";
@@ -76,14 +74,14 @@ TEST(MotionConstraint, ThreeLevelsShrinkInOrderUnderEveryDomainAbove) {
   levels[static_cast<int>(BoundedTask::kPosture)] = 3;
   const double E = 0.05, U_com = 0.2, U_com_max = 1.25, U_waist_max = 0.5;
   for (double U_waist : {0.1, 3.0}) {
-    const MotionConstraintResult c = motionConstraint(
-        E,
-        energiesOf({{BoundedTask::kCom, U_com},
-                    {BoundedTask::kWaist, U_waist},
-                    {BoundedTask::kLhandPosition, 10.0},
-                    {BoundedTask::kPosture, 0.5}},
-                   U_com_max, U_waist_max),
-        levels, true);
+    const MotionConstraintResult c =
+        motionConstraint(E,
+                         energiesOf({{BoundedTask::kCom, U_com},
+                                     {BoundedTask::kWaist, U_waist},
+                                     {BoundedTask::kLhandPosition, 10.0},
+                                     {BoundedTask::kPosture, 0.5}},
+                                    U_com_max, U_waist_max),
+                         levels, true);
     EXPECT_EQ(c.levels, 3);
     EXPECT_NEAR(c.level_theta[0], E + U_com, 1e-15);
     EXPECT_NEAR(c.level_bound[0], U_com_max - E - U_com, 1e-15);

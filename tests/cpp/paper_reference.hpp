@@ -73,9 +73,9 @@ inline std::vector<ReferenceRun> paperTwoLevelRuns(const Plant& plant) {
       options.scenario = s;
       options.constraint = constraint;
       options.stop_after_fall = 1.0;
-      runs.push_back(condense(std::string(scenarioName(s)) +
-                                  (constraint ? " constrained" : " unconstrained"),
-                              runScenario(loop, options)));
+      runs.push_back(
+          condense(std::string(scenarioName(s)) + (constraint ? " constrained" : " unconstrained"),
+                   runScenario(loop, options)));
     }
   }
   return runs;
