@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "fmu/model_description_parts.hpp"
 #include "multibody/urdf_file.hpp"
@@ -76,12 +77,12 @@ struct Builder {
     table.push_back(v);
   }
   void input(const std::string& name, double min, double max, RealRef ref, int index,
-             const std::string& description) {
+             const std::string& description, const char* unit = "m") {
     Variable v;
     v.name = name;
     v.causality = Causality::kInput;
     v.variability = Variability::kContinuous;
-    v.unit = "m";
+    v.unit = unit;
     v.min = min;
     v.max = max;
     v.real = ref;
@@ -126,7 +127,25 @@ std::string arrayDescription(const std::string& array) {
            "in rad/s, root frame (4-6), joint velocities in rad/s (7-45)";
   if (array == "tau") return "Joint torques (39), held over the control period (eq. 5)";
   if (array == "contact.fn") return "Normal force at the 8 sole corners (1-4 left, 5-8 right)";
+  if (array == "constraint.alpha_levels")
+    return "Shrink factor alpha_k of each priority level's targets (EB-8), levels 1-5 "
+           "(FMI 2.0: constraint.alpha[k])";
+  if (array == "energy.theta_levels")
+    return "Storage Theta_k = E + potentials of levels 1..k at their shrunk targets (EB-6), levels "
+           "1-5 (FMI 2.0: energy.theta[k])";
+  if (array == "energy.bound_levels")
+    return "Energy B_k left below level k: U^max_k - Theta_k (EB-7), levels 1-5 (FMI 2.0: "
+           "energy.bound[k])";
   throw std::logic_error("no description for the array '" + array + "'");
+}
+
+// FMI 3.0's name of the array whose elements FMI 2.0 calls "base[k]": the base, except where a
+// scalar already has that name (constraint.alpha, energy.bound: the per-level arrays get
+// "_levels", energy.theta too, so that the three read alike).
+std::string fmi3ArrayName(const std::string& base) {
+  if (base == "constraint.alpha" || base == "energy.bound" || base == "energy.theta")
+    return base + "_levels";
+  return base;
 }
 
 // The elements named "name[k]" form FMI 3.0's array "name": they are consecutive in the table,
@@ -136,7 +155,7 @@ void markArrays(std::vector<Variable>& table) {
     const std::string& name = table[i].name;
     const std::size_t bracket = name.find('[');
     if (bracket == std::string::npos) continue;
-    table[i].array = name.substr(0, bracket);
+    table[i].array = fmi3ArrayName(name.substr(0, bracket));
     const bool first = i == 0 || table[i - 1].array != table[i].array;
     table[i].array_length = first ? 1 : 0;
     if (first) table[i].array_description = arrayDescription(table[i].array);
@@ -146,6 +165,35 @@ void markArrays(std::vector<Variable>& table) {
       ++table[start].array_length;
     }
   }
+}
+
+template <int kTask>
+int& taskLevel(FmuValues& f) {
+  return f.settings.control.task_levels[kTask];
+}
+
+template <int... kTasks>
+void addLevelParameters(Builder& b, std::integer_sequence<int, kTasks...>) {
+  const TaskLevels paper = paperTaskLevels();
+  (
+      [&] {
+        const auto task = static_cast<BoundedTask>(kTasks);
+        Variable& v = b.add(std::string("level.") + boundedTaskName(task), VariableType::kInteger,
+                            Causality::kParameter, Variability::kFixed,
+                            std::string("Priority level of the ") + boundedTaskName(task) +
+                                " task in the energy bound: 1 highest, 0 outside the bound (acts "
+                                "whole, never shrunk); the paper's is " +
+                                std::to_string(paper[kTasks]) +
+                                ". Level 1 must hold the CoM or the waist (docs/energy_bound.md)");
+        v.min = 0;
+        v.max = kMaxPriorityLevels;
+        v.integer = &taskLevel<kTasks>;
+      }(),
+      ...);
+}
+
+void addLevelParameters(Builder& b) {
+  addLevelParameters(b, std::make_integer_sequence<int, kBoundedTaskCount>());
 }
 
 std::vector<Variable> buildTable() {
@@ -210,6 +258,13 @@ std::vector<Variable> buildTable() {
       [](F& f, int) -> double& { return f.settings.control.domain_radius; },
       "Radius of the CoM's admissible sphere around its target (motion constraint); 5 mm to 0.5 m, "
       "beyond which the CoM would leave the feet behind");
+  b.parameter(
+      "domain.waist_angle", Variability::kTunable, "rad", 0.001, false, 1.5,
+      [](F& f, int) -> double& { return f.settings.control.waist_domain_angle; },
+      "Admissible angle of the waist (pelvis orientation) from upright, when the waist is on a "
+      "level above others: U_waist^max = 1/2 waist.kp angle^2 bounds the levels below "
+      "(docs/energy_bound.md)");
+  addLevelParameters(b);
   b.parameter(
       "contact.margin", Variability::kTunable, "N", 0.0, false, 50.0,
       [](F& f, int) -> double& { return f.settings.control.contact_margin; },
@@ -345,6 +400,20 @@ std::vector<Variable> buildTable() {
         [](F& f, int k) -> double& { return f.inputs.targets.rhand[k]; }, i,
         "Right hand target (low priority task), world frame; within 3 m of the feet "
         "horizontally, -0.5 to 3 m high");
+  for (const char* hand : {"lhand", "rhand"}) {
+    const bool left = hand[0] == 'l';
+    for (int i = 0; i < 3; ++i)
+      b.input(
+          std::string("target.") + hand + ".rotation." + kAxes[i], -M_PI, M_PI,
+          left ? [](F& f, int k) -> double& { return f.inputs.targets.lhand_rotation[k]; }
+               : [](F& f, int k) -> double& { return f.inputs.targets.rhand_rotation[k]; },
+          i,
+          std::string(left ? "Left" : "Right") +
+              " hand orientation target: rotation vector from the standing orientation, world "
+              "frame (R^d = exp(r) R_0; 0 holds the hand as it stands); each component within "
+              "+-pi",
+          "rad");
+  }
   b.add("constraint.enabled", VariableType::kBoolean, Causality::kInput, Variability::kDiscrete,
         "Energy-based motion constraint on the low-priority targets (eq. 13-17)")
       .boolean = [](F& f, int) -> bool& { return f.inputs.constraint_enabled; };
@@ -390,11 +459,32 @@ std::vector<Variable> buildTable() {
       "(E + V)(t) - (E + V)(0) - work of actuators, contacts and stops");
   b.real(
       "constraint.alpha", "1", FT::kAllInputs, [](O o, int) { return o.control.constraint.alpha; },
-      "Shrink factor of the low-priority targets (eq. 17)");
+      "Shrink factor of the low-priority targets (eq. 17): the smallest of constraint.alpha[k]");
   b.output(
       "constraint.active", VariableType::kBoolean, "", FT::kAllInputs,
       [](O o, int) { return o.control.constraint.active ? 1.0 : 0.0; }, 0,
       "The motion constraint shrinks the targets (alpha < 1)");
+  b.real(
+      "waist.angle", "rad", FT::kNone, [](O o, int) { return o.control.waist_angle; },
+      "Angle of the waist (pelvis) from upright at the control instant");
+  for (int k = 1; k <= kMaxPriorityLevels; ++k)
+    b.real(
+        "constraint.alpha[" + std::to_string(k) + "]", "1", FT::kAllInputs,
+        [](O o, int l) { return o.control.constraint.level_alpha[l]; },
+        "Shrink factor of priority level " + std::to_string(k) + "'s targets (EB-8)", k - 1);
+  for (int k = 1; k <= kMaxPriorityLevels; ++k)
+    b.real(
+        "energy.theta[" + std::to_string(k) + "]", "J", FT::kAllInputs,
+        [](O o, int l) { return o.control.constraint.level_theta[l]; },
+        "Storage of levels 1.." + std::to_string(k) +
+            ": E + their potentials at the shrunk "
+            "targets (EB-6)",
+        k - 1);
+  for (int k = 1; k <= kMaxPriorityLevels; ++k)
+    b.real(
+        "energy.bound[" + std::to_string(k) + "]", "J", FT::kAllInputs,
+        [](O o, int l) { return o.control.constraint.level_bound[l]; },
+        "Energy left below level " + std::to_string(k) + ": U^max_k - Theta_k (EB-7)", k - 1);
   b.vector3(
       "target.lhand_constrained", "m", FT::kAllInputs,
       [](O o, int i) { return o.control.lhand_constrained[i]; },

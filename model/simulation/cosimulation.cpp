@@ -148,6 +148,8 @@ void CoSimulation::visitMemory(Archive& a, Self& self) {
   a("inputs.com", self.inputs_.targets.com);
   a("inputs.lhand", self.inputs_.targets.lhand);
   a("inputs.rhand", self.inputs_.targets.rhand);
+  a("inputs.lhand_rotation", self.inputs_.targets.lhand_rotation);
+  a("inputs.rhand_rotation", self.inputs_.targets.rhand_rotation);
   a("inputs.constraint_enabled", self.inputs_.constraint_enabled);
   a("control_stale", self.control_stale_);
   visitControllerParameters(a, self.parameters_);

@@ -29,7 +29,9 @@ struct CoSimulationInputs {
   bool constraint_enabled = true;
   bool operator==(const CoSimulationInputs& o) const {
     return targets.com == o.targets.com && targets.lhand == o.targets.lhand &&
-           targets.rhand == o.targets.rhand && constraint_enabled == o.constraint_enabled;
+           targets.rhand == o.targets.rhand && targets.lhand_rotation == o.targets.lhand_rotation &&
+           targets.rhand_rotation == o.targets.rhand_rotation &&
+           constraint_enabled == o.constraint_enabled;
   }
 };
 
