@@ -2,7 +2,7 @@
 """Runs one of the paper's scenarios on VirtualHuman.fmu through fmpy and draws its figures.
 
     python examples/run_scenario.py front|right|ground [--no-constraint] [--duration S]
-                                    [--set name=value ...] [--out DIR] [--fmu PATH]
+                                    [--set name=value ...] [--out DIR] [--fmu PATH] [--no-html]
 
 By default the scenario runs twice, with and without the motion constraint, so that the figures
 show both side by side (--no-constraint: only the unconstrained run). Written to DIR (out/):
@@ -12,7 +12,13 @@ show both side by side (--no-constraint: only the unconstrained run). Written to
 - <scenario>_com.png: the CoM in the horizontal plane with the admissible sphere's boundary and
   the initial CoM, one panel per run (Fig. 6-8 of Liu et al., ROBIO 2011);
 - <scenario>_snapshots.png: the body (its collision shapes and a stick figure) at several
-  instants, front and side views (Fig. 5).
+  instants, front and side views (Fig. 5);
+- <scenario>.html (unless --no-html): the runs replayed in 3-D side by side, one self-contained
+  page (three.js and the data inlined; it loads nothing): the body from the URDF's visual
+  shapes at every output instant, the hand targets, the CoM and its admissible sphere, the sole
+  corners' contact forces; play, pause, a time slider, the speed, a readout of t,
+  constraint.alpha and the hand forces; the mouse orbits, zooms and pans. Its viewer is built
+  by scripts/setup.sh (exit status 1 if it is not).
 
 Without the constraint the VH falls in `front` and `right`; the FMU's integrator then gives up
 (fmi2Discard with fmi2Terminated) and the run ends early: that is reported and the files are
@@ -50,6 +56,8 @@ def parse_args(argv):
                         help="set an FMU parameter (repeatable)")
     parser.add_argument("--out", type=Path, default=Path("out"), help="output folder (out/)")
     parser.add_argument("--fmu", help="the FMU (default $VH_FMU or build/fmu/VirtualHuman.fmu)")
+    parser.add_argument("--no-html", action="store_true",
+                        help="do not write the 3-D replay page <scenario>.html")
     args = parser.parse_args(argv)
     if not args.duration > 0:
         parser.error("--duration must be positive")
@@ -230,6 +238,18 @@ def main(argv=None) -> int:
     plot_snapshots(runs, kinematics, title, args.out / f"{args.scenario}_snapshots.png",
                    args.duration)
     print(f"figures: {', '.join(str(args.out / f'{args.scenario}_{k}.png') for k in ('force', 'com', 'snapshots'))}")
+    if not args.no_html:
+        page = args.out / f"{args.scenario}.html"
+        urdf_path = parameters.get("model.urdf")
+        urdf = Path(urdf_path).read_bytes() if urdf_path else vhfmu.urdf_source(fmu)
+        replayed = [(RUN_LABELS[constrained], {n: data[n] for n in data.dtype.names},
+                     RUN_FILES[constrained]) for constrained, data in runs.items()]
+        try:
+            size = vhfmu.write_replay_page(page, urdf, replayed, title)
+        except vhfmu.ViewerBundleError as e:
+            print(f"run_scenario: {e}", file=sys.stderr)
+            return 1
+        print(f"3-D replay: {page} ({size / 1e6:.1f} MB)")
     return 0
 
 

@@ -2,13 +2,15 @@
 # Installs what a fresh machine lacks: Debian's -dev packages, a Python venv (.venv) with the
 # pinned PyPI packages of requirements.txt, DAQP's sources (the QP engine) from PyPI, the
 # Debian source packages of NLopt, urdfdom, console_bridge and TinyXML (built into the binaries),
-# and a Debian 12 root of essential packages only (mmdebstrap) for the portability test.
-# Idempotent, and quiet when everything is there.
+# a Debian 12 root of essential packages only (mmdebstrap) for the portability test, Debian's
+# chromium (the replay page's browser tests, headless), and the replay page's viewer: three.js and
+# esbuild from npm (examples/replay/package-lock.json) in .cache/replay-web/, the viewer's
+# sources bundled there into one script. Idempotent, and quiet when everything is there.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 debian_packages=(cmake ninja-build g++ patch zip unzip libeigen3-dev libsundials-dev
-  liburdfdom-headers-dev libgtest-dev clang-format mmdebstrap)
+  liburdfdom-headers-dev libgtest-dev clang-format mmdebstrap chromium)
 sudo_cmd=()
 [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
 missing=()
@@ -118,4 +120,33 @@ if [ ! -d "$essential_root" ] ||
   "${sudo_cmd[@]}" "${essential_cmd[@]}" "$essential_root.tmp"
   "${sudo_cmd[@]}" mv "$essential_root.tmp" "$essential_root"
   echo "${essential_cmd[*]}" >"$essential_root.stamp"
+fi
+
+# The replay page's viewer (examples/replay/): `npm ci` of its lock file into the git-ignored
+# .cache/replay-web/ (again when the lock changes: the stamp holds its sha256), then esbuild
+# bundles examples/replay/src/viewer.js and three.js into one IIFE script there,
+# viewer.bundle.js, which examples/vhfmu/replay_page.py inlines into every page. The bundle is
+# rebuilt when the lock or a source changes; its stamp holds the sha256 of the lock and the
+# sources (in name order), which the page writer checks.
+replay_src="$root/examples/replay"
+replay_web="$root/.cache/replay-web"
+if ! command -v npm >/dev/null; then
+  echo "setup: npm is missing (node 18 or later with npm): the replay viewer needs it" >&2
+  exit 1
+fi
+lock_sha=$(sha256sum "$replay_src/package-lock.json" | cut -d' ' -f1)
+if [ "$(cat "$replay_web/npm.stamp" 2>/dev/null)" != "$lock_sha" ] || [ ! -d "$replay_web/node_modules" ]; then
+  echo "setup: installing three.js and esbuild (examples/replay/package-lock.json) into .cache/replay-web"
+  mkdir -p "$replay_web"
+  cp "$replay_src/package.json" "$replay_src/package-lock.json" "$replay_web/"
+  (cd "$replay_web" && npm ci --ignore-scripts --no-audit --no-fund --loglevel=error >/dev/null)
+  echo "$lock_sha" >"$replay_web/npm.stamp"
+fi
+viewer_sha=$(cd "$replay_src" && LC_ALL=C cat package-lock.json $(LC_ALL=C ls src/*.js) | sha256sum | cut -d' ' -f1)
+if [ "$(cat "$replay_web/viewer.bundle.sha256" 2>/dev/null)" != "$viewer_sha" ] || [ ! -f "$replay_web/viewer.bundle.js" ]; then
+  echo "setup: bundling the replay viewer into .cache/replay-web/viewer.bundle.js"
+  NODE_PATH="$replay_web/node_modules" "$replay_web/node_modules/.bin/esbuild" \
+    "$replay_src/src/viewer.js" --bundle --format=iife --minify --target=es2020 \
+    --legal-comments=inline --log-level=warning --outfile="$replay_web/viewer.bundle.js"
+  echo "$viewer_sha" >"$replay_web/viewer.bundle.sha256"
 fi

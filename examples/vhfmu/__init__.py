@@ -15,7 +15,11 @@ What lives here, so that no script repeats it, one module a job:
   package as a zip for the workers (`package_zip`);
 - csv_io: CSV in and out;
 - kinematics: forward kinematics from the URDF in numpy (`UrdfKinematics`);
-- drawing: the body drawn as its collision shapes and a stick figure (`draw_stick_figure`).
+- drawing: the body drawn as its collision shapes and a stick figure (`draw_stick_figure`);
+- urdf_visuals: the URDF's visual shapes with their colours, its mass (`urdf_visuals`);
+- replay_data: the runs as the 3-D replay page shows them: link poses by forward kinematics of
+  q, the sole corners, the drawn series (`ReplayModel`);
+- replay_page: the self-contained 3-D replay page, viewer and data inlined (`write_replay_page`).
 
 Everything the scripts and tests use is re-exported here: `import vhfmu; vhfmu.simulate(...)`.
 
@@ -31,6 +35,9 @@ from .fmu_file import (DEFAULT_FMU, REPO, REPO_URDF, fmu_path, model_description
                        urdf_source, variables)
 from .kinematics import UrdfJoint, UrdfKinematics, UrdfShape, quaternion_matrix
 from .metrics import METRIC_KEYS, run_metrics
+from .replay_data import MissingColumnError, ReplayModel, find_column
+from .replay_page import ViewerBundleError, write_replay_page
+from .urdf_visuals import UrdfVisual, matrix_quaternion, urdf_mass, urdf_visuals
 from .parameters import _bound  # noqa: F401 - a variable's declared min/max; the tests read it
 from .parameters import (describe_parameters, parameter_variables, parse_assignments,
                          validate_parameters)
@@ -47,7 +54,9 @@ __all__ = [
     "FMI2_WARNING", "GROUND_TARGET_HEIGHT", "INPUT_NAMES", "METRIC_KEYS", "OUTPUT_INTERVAL",
     "RECORDED_PARAMETERS", "REPO", "REPO_URDF", "SCENARIO_DISTANCE", "SCENARIOS", "STATUS_LABELS",
     "SWEEP_KEYS", "TARGET_NAMES", "VIEW_LABELS", "VIEWS", "FmuRunError", "FmuSession",
-    "InitialPose", "LogMessage", "RunResult", "UrdfJoint", "UrdfKinematics", "UrdfShape",
+    "InitialPose", "LogMessage", "MissingColumnError", "ReplayModel", "RunResult", "UrdfJoint",
+    "UrdfKinematics", "UrdfShape", "UrdfVisual", "ViewerBundleError", "find_column",
+    "matrix_quaternion", "urdf_mass", "urdf_visuals", "write_replay_page",
     "cached_session", "describe_parameters", "draw_collision_shapes", "draw_stick_figure",
     "fmu_path", "input_signals", "model_description", "open_fmu", "package_zip",
     "parameter_variables", "parse_assignments", "quaternion_matrix", "read_csv",
