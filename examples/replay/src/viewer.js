@@ -298,6 +298,19 @@ function main() {
     setPlaying(false);
   });
 
+  // For the browser tests and the console: where a world point appears, in CSS pixels from
+  // the viewport's top left, in the panel of run k (null when that run is not shown).
+  window.replayViewer = {
+    project(point, k) {
+      const shown = visibleViews();
+      const slot = shown.indexOf(k);
+      if (slot < 0) return null;
+      const w = viewport.clientWidth / shown.length;
+      const ndc = new Vector3(...point).project(camera);
+      return [slot * w + ((ndc.x + 1) / 2) * w, ((1 - ndc.y) / 2) * viewport.clientHeight];
+    },
+  };
+
   function frame(now) {
     if (playing) {
       if (last !== null) {

@@ -1,0 +1,176 @@
+"""The 3-D replay page in a real browser (Debian's chromium, headless, offline): the page that
+run_scenario.py writes for S1 (front, 10 s, with and without the constraint) opens from file://
+without a request leaving the machine or a console error, shows the standing body where the
+forward kinematics puts it, shows the unconstrained run's body on the ground at the run's end,
+and stays under 5 MB."""
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from replay_browser import OfflineBrowser, bounding_box, drawn_mask, next_frames, screenshot
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "examples"))
+import vhfmu  # noqa: E402
+
+DURATION = 10.0
+MAX_PAGE_BYTES = 5_000_000
+OVERLAYS = ("#show-ground", "#show-targets", "#show-com", "#show-forces")
+EDGE_PX = 4  # antialiasing and the round-off of a projected extreme point, in pixels
+
+
+@pytest.fixture(scope="module")
+def s1_run(fmu_file, tmp_path_factory):
+    """run_scenario.py front, 10 s, into a temporary folder: (folder, {run index: columns})."""
+    out = tmp_path_factory.mktemp("replay_s1")
+    done = subprocess.run([sys.executable, str(REPO / "examples" / "run_scenario.py"), "front",
+                           "--duration", str(DURATION), "--out", str(out), "--fmu", str(fmu_file)],
+                          capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr
+    assert "3-D replay: " in done.stdout
+    runs = {0: vhfmu.read_csv(out / "front_constrained.csv"),
+            1: vhfmu.read_csv(out / "front_unconstrained.csv")}
+    return out, runs
+
+
+@pytest.fixture(scope="module")
+def browser():
+    b = OfflineBrowser()
+    yield b
+    b.close()
+
+
+@pytest.fixture()
+def page(browser, s1_run):
+    """The S1 page, opened, with no request blocked and no error so far."""
+    page, seconds = browser.open(s1_run[0] / "front.html")
+    page.seconds_to_first_frame = seconds
+    yield page
+    page.close()
+
+
+@pytest.fixture(scope="module")
+def model(fmu_file):
+    return vhfmu.ReplayModel(vhfmu.urdf_source(fmu_file))
+
+
+def q_at(columns, row, model):
+    return np.array([columns[name][row] for name in model.q_names])
+
+
+def body_points(model, q):
+    """World points the body's outline reaches at q: its links' origins, the sole corners (the
+    lowest points when standing) and the top of the head's sphere."""
+    placed = model.kinematics.placements(q)
+    points = [p for _, p in placed.values()]
+    head = [v for v in model.visuals if v.link == "head" and v.kind == "sphere"][0]
+    R, p = placed["head"]
+    points.append(p + R @ head.translation + np.array([0.0, 0.0, head.size[0]]))
+    return np.array(points)
+
+
+def projected(page, points, run):
+    return np.array([page.evaluate("([p, k]) => window.replayViewer.project(p, k)",
+                                   [list(map(float, point)), run]) for point in points])
+
+
+def body_pixels(page):
+    """The viewport with the ground, targets, CoM and forces switched off in the page (its
+    checkboxes), so that only the bodies are drawn: (mask of drawn pixels, its origin in
+    viewport coordinates (x, y))."""
+    for box in OVERLAYS:
+        page.uncheck(box)
+    next_frames(page)
+    pixels, (x0, y0) = screenshot(page, "#viewport")
+    mask = drawn_mask(pixels)
+    for k in (0, 1):  # the readouts are HTML over the canvas, not the picture
+        r = page.locator(f"#readout-{k}").bounding_box()
+        left, top = int(r["x"]) - x0, int(r["y"]) - y0
+        mask[max(top, 0):top + int(r["height"]) + 2, max(left, 0):left + int(r["width"]) + 2] = False
+    viewport = page.locator("#viewport").bounding_box()
+    return mask, (x0 - viewport["x"], y0 - viewport["y"])
+
+
+def half(mask, run):
+    """The panel of run 0 (left) or 1 (right), side by side, and its left edge in the mask."""
+    width = mask.shape[1]
+    left = 0 if run == 0 else width // 2
+    return mask[:, left:left + width // 2], left
+
+
+def test_page_is_one_offline_file(s1_run):
+    """Scripts and data inlined: no element loads anything, no URL to fetch."""
+    text = (s1_run[0] / "front.html").read_text()
+    assert not re.search(r"<(script|link|img|iframe)\b[^>]*\b(src|href)=", text, re.IGNORECASE)
+    assert "default-src 'none'" in text  # the page's CSP forbids loading, should anything try
+
+
+def test_page_opens_offline_without_errors(browser, page, s1_run):
+    next_frames(page, 10)
+    page.click("#play")  # a few frames of playback as well
+    page.wait_for_timeout(500)
+    page.click("#play")
+    assert browser.blocked == []
+    assert browser.errors == []
+    assert page.locator("canvas").count() == 1
+    for k, columns in s1_run[1].items():
+        assert page.inner_text(f"#readout-{k}").splitlines()[0] == (
+            "with constraint", "without constraint")[k]
+
+
+def test_screenshot_shows_the_standing_body(page, s1_run, model):
+    everything = drawn_mask(screenshot(page, "#viewport")[0])
+    assert everything.mean() > 0.3  # ground, grid, bodies: the canvas is not blank
+    mask, origin = body_pixels(page)
+    for run, columns in s1_run[1].items():
+        panel, left = half(mask, run)
+        box = bounding_box(panel)
+        assert box is not None, f"run {run}: no body drawn"
+        l, t, r, b = box
+        assert (b - t) > 2.0 * (r - l), f"run {run}: {box} is not a standing figure"
+        assert (b - t) > 0.25 * panel.shape[0], f"run {run}: {box} too small"
+        # The picture's extremes are where the forward kinematics puts the soles and the head.
+        points = projected(page, body_points(model, q_at(columns, 0, model)), run) - origin - [left, 0]
+        assert abs(b - points[:, 1].max()) <= EDGE_PX, (box, points[:, 1].max())
+        assert abs(t - points[:, 1].min()) <= EDGE_PX, (box, points[:, 1].min())
+        assert l - EDGE_PX <= points[:, 0].min() and points[:, 0].max() <= r + EDGE_PX
+
+
+def test_slider_to_the_end_shows_the_fall(browser, page, s1_run, model):
+    constrained, free = s1_run[1][0], s1_run[1][1]
+    assert free["status.fallen"][-1] == 1.0 and constrained["status.fallen"][-1] == 0.0
+    start, origin = body_pixels(page)
+    page.focus("#time")
+    page.keyboard.press("End")
+    next_frames(page)
+    end, _ = body_pixels(page)
+    for k, columns in s1_run[1].items():
+        lines = page.inner_text(f"#readout-{k}").splitlines()
+        assert lines[1] == f"t = {columns['time'][-1]:.2f} s", lines
+        assert f"{columns['time'][-1]:.2f}" == f"{DURATION:.2f}"
+    assert "fallen" in page.inner_text("#readout-1").splitlines()
+    before, left = half(start, 1)
+    after, _ = half(end, 1)
+    assert (before != after).mean() > 0.01  # the unconstrained run's picture changed
+    l, t, r, b = bounding_box(after)
+    assert (r - l) > 1.5 * (b - t), f"{(l, t, r, b)}: not a body lying on the ground"
+    points = projected(page, body_points(model, q_at(free, -1, model)), 1) - origin - [left, 0]
+    assert l - EDGE_PX <= points[:, 0].min() and points[:, 0].max() <= r + EDGE_PX
+    assert t - EDGE_PX <= points[:, 1].min() and points[:, 1].max() <= b + EDGE_PX
+    # ... and it lies: the head within 0.35 m of the ground.
+    assert model.kinematics.placements(q_at(free, -1, model))["head"][1][2] < 0.35
+    assert browser.errors == [] and browser.blocked == []
+
+
+def test_page_size_and_load_time(page, s1_run):
+    size = (s1_run[0] / "front.html").stat().st_size
+    print(f"\nreplay page, S1 {DURATION:g} s, 2 runs x {len(s1_run[1][0]['time'])} instants: "
+          f"{size / 1e6:.2f} MB, first frame {page.seconds_to_first_frame:.2f} s after navigation "
+          f"(headless chromium, SwiftShader)")
+    assert size < MAX_PAGE_BYTES
