@@ -76,8 +76,8 @@ def body_points(model, q):
 
 
 def projected(page, points, run):
-    return np.array([page.evaluate("([p, k]) => window.replayViewer.project(p, k)",
-                                   [list(map(float, point)), run]) for point in points])
+    return np.array(page.evaluate("([p, k]) => window.replayViewer.project(p, k)",
+                                  [[list(map(float, point)) for point in points], run]))
 
 
 def body_pixels(page):

@@ -242,12 +242,19 @@ function main() {
     const box = document.getElementById(id);
     box.addEventListener('change', () => {
       views.forEach((v) => { v[key].visible = box.checked; });
+      redraw();
     });
   }
 
   let time = 0;
   let playing = false;
   let last = null;
+  // Drawn only when something changed (time, camera, layout, what is shown, the window).
+  let stale = true;
+  const redraw = () => { stale = true; };
+  controls.addEventListener('change', redraw);
+  ui.layout.addEventListener('change', redraw);
+  window.addEventListener('resize', redraw);
 
   function visibleViews() {
     return ui.layout.value === 'both' ? views.map((v, k) => k) : [Number(ui.layout.value)];
@@ -292,22 +299,26 @@ function main() {
   ui.play.addEventListener('click', () => {
     if (!playing && time >= timelineEnd) time = 0;
     setPlaying(!playing);
+    redraw();
   });
   ui.slider.addEventListener('input', () => {
     time = Number(ui.slider.value);
     setPlaying(false);
+    redraw();
   });
 
-  // For the browser tests and the console: where a world point appears, in CSS pixels from
-  // the viewport's top left, in the panel of run k (null when that run is not shown).
+  // For the browser tests and the console: where world points appear, in CSS pixels from the
+  // viewport's top left, in the panel of run k (null when that run is not shown).
   window.replayViewer = {
-    project(point, k) {
+    project(points, k) {
       const shown = visibleViews();
       const slot = shown.indexOf(k);
       if (slot < 0) return null;
       const w = viewport.clientWidth / shown.length;
-      const ndc = new Vector3(...point).project(camera);
-      return [slot * w + ((ndc.x + 1) / 2) * w, ((1 - ndc.y) / 2) * viewport.clientHeight];
+      return points.map((point) => {
+        const ndc = new Vector3(...point).project(camera);
+        return [slot * w + ((ndc.x + 1) / 2) * w, ((1 - ndc.y) / 2) * viewport.clientHeight];
+      });
     },
   };
 
@@ -317,11 +328,15 @@ function main() {
         time = Math.min(timelineEnd, time + ((now - last) / 1000) * Number(ui.speed.value));
         ui.slider.value = String(time);
         if (time >= timelineEnd) setPlaying(false);
+        stale = true;
       }
       last = now;
     }
-    controls.update();
-    render();
+    controls.update(); // fires 'change' while the camera still moves (damping)
+    if (stale) {
+      stale = false;
+      render();
+    }
     if (document.body.dataset.ready !== '1') document.body.dataset.ready = '1';
     requestAnimationFrame(frame);
   }
