@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import io
 import math
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -99,3 +100,37 @@ def bounding_box(mask: np.ndarray):
     if len(rows) == 0:
         return None
     return int(cols.min()), int(rows.min()), int(cols.max()), int(rows.max())
+
+
+def main(argv=None) -> int:
+    """Screenshot of a replay page at an instant, as the tests see it: for the README's figure
+    (docs/figures/front_replay.png, from the page scripts/main.sh writes)."""
+    import argparse
+
+    parser = argparse.ArgumentParser(description=main.__doc__.split(":")[0])
+    parser.add_argument("page", type=Path)
+    parser.add_argument("--time", type=float, default=0.0, help="the slider's time, s")
+    parser.add_argument("--out", type=Path, required=True, help="the PNG")
+    args = parser.parse_args(argv)
+    browser = OfflineBrowser()
+    try:
+        page, seconds = browser.open(args.page)
+        page.evaluate("""t => {
+            const slider = document.getElementById('time');
+            slider.value = String(t);
+            slider.dispatchEvent(new Event('input'));
+        }""", args.time)
+        next_frames(page)
+        page.screenshot(path=str(args.out))
+        if browser.errors or browser.blocked:
+            print(f"errors: {browser.errors}, blocked requests: {browser.blocked}", file=sys.stderr)
+            return 1
+    finally:
+        browser.close()
+    print(f"{args.out}: {args.page} at t = {args.time:g} s (first frame {seconds:.2f} s after "
+          f"navigation)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

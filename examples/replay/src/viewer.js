@@ -6,9 +6,10 @@
 //
 // World frame as the FMU's: x forward, y left, z up (the camera's up is +z).
 import {
-  AmbientLight, ArrowHelper, BoxGeometry, Color, CylinderGeometry, DirectionalLight, GridHelper,
-  Group, Mesh, MeshBasicMaterial, MeshLambertMaterial, PerspectiveCamera, PlaneGeometry, Quaternion,
-  Scene, SphereGeometry, Vector3, WebGLRenderer,
+  AmbientLight, ArrowHelper, BoxGeometry, BufferGeometry, Color, CylinderGeometry,
+  DirectionalLight, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, Mesh,
+  MeshBasicMaterial, MeshLambertMaterial, PerspectiveCamera, PlaneGeometry, Scene, SphereGeometry,
+  Vector3, WebGLRenderer,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
@@ -16,6 +17,8 @@ import { decodeRun, sampleIndex } from './run_data.js';
 
 const BACKGROUND = 0xf4f5f7;
 const GROUND_COLOUR = 0xdfe3e8;
+const GROUND_HALF_SIZE = 10; // m
+const GRID_STEP = 0.5; // m
 const SPHERE_IDLE = 0x7f8c8d; // the admissible sphere while the constraint does not shrink
 const SPHERE_ACTIVE = 0xe67e22; // ... and while it does (constraint.active)
 const HAND_COLOURS = { lhand: 0x1f77b4, rhand: 0xd62728 };
@@ -48,13 +51,32 @@ function buildBody(model) {
 
 function buildGround() {
   const ground = new Group();
-  const plane = new Mesh(new PlaneGeometry(30, 30), new MeshBasicMaterial({ color: GROUND_COLOUR }));
+  const plane = new Mesh(new PlaneGeometry(2 * GROUND_HALF_SIZE, 2 * GROUND_HALF_SIZE),
+    new MeshBasicMaterial({ color: GROUND_COLOUR }));
   plane.position.set(0, 0, -0.001); // under the grid lines
   ground.add(plane);
-  const grid = new GridHelper(30, 60, 0x5d6670, 0x9aa3ad); // 0.5 m squares
-  grid.rotateX(Math.PI / 2); // GridHelper lies in x-z: into the ground plane x-y
-  ground.add(grid);
+  ground.add(gridLines(GROUND_HALF_SIZE, GRID_STEP, 0x9aa3ad));
+  ground.add(gridLines(GROUND_HALF_SIZE, 1.0, 0x5d6670, 0.0005)); // every metre, darker
   return ground;
+}
+
+// The grid in the plane z = 0 (raised by `lift` to lie over a finer grid): lines along x and y
+// every `step` metres, each cut into segments one step long. (Not GridHelper: software
+// renderers such as headless chromium's SwiftShader drop a line whose far end is behind the
+// camera, and a long grid line crosses the camera's plane; short segments only lose the
+// piece behind it.)
+function gridLines(half, step, colour, lift = 0) {
+  const n = Math.round(half / step);
+  const positions = [];
+  for (let a = -n; a <= n; a++) {
+    for (let b = -n; b < n; b++) {
+      positions.push(a * step, b * step, lift, a * step, (b + 1) * step, lift);
+      positions.push(b * step, a * step, lift, (b + 1) * step, a * step, lift);
+    }
+  }
+  const geometry = new BufferGeometry();
+  geometry.setAttribute('position', new Float32BufferAttribute(positions, 3));
+  return new LineSegments(geometry, new LineBasicMaterial({ color: colour }));
 }
 
 function marker(radius, colour, opacity = 1) {
