@@ -174,3 +174,21 @@ def test_page_size_and_load_time(page, s1_run):
           f"{size / 1e6:.2f} MB, first frame {page.seconds_to_first_frame:.2f} s after navigation "
           f"(headless chromium, SwiftShader)")
     assert size < MAX_PAGE_BYTES
+
+
+def test_the_offline_browser_catches_what_leaves(tmp_path):
+    """The harness itself: a page that fetches from the network and throws has its request
+    aborted and recorded, and its errors recorded (a browser of its own, not the pages')."""
+    page_file = tmp_path / "leaky.html"
+    page_file.write_text("<!DOCTYPE html><html><body><img src='https://example.com/x.png'>"
+                         "<script>document.body.dataset.ready = '1'; console.error('boom');"
+                         "setTimeout(() => { throw new Error('late'); });</script></body></html>")
+    leaky = OfflineBrowser()
+    try:
+        page, _ = leaky.open(page_file)
+        page.wait_for_timeout(300)
+        assert leaky.blocked == ["https://example.com/x.png"]
+        assert "console: boom" in leaky.errors
+        assert any(e.startswith("pageerror: ") and "late" in e for e in leaky.errors)
+    finally:
+        leaky.close()

@@ -216,9 +216,12 @@ function readoutText(run, i) {
 function main() {
   const data = JSON.parse(document.getElementById('run-data').textContent);
   const runs = data.runs.map((r) => decodeRun(r, data.model));
+  const timelineStart = Math.min(...runs.map((r) => r.time[0]));
   const timelineEnd = Math.max(...runs.map((r) => r.end));
   runs.forEach((r) => { r.timelineEnd = timelineEnd; });
-  const step = Math.min(...runs.map((r) => (r.n > 1 ? r.time[1] - r.time[0] : 0.01)));
+  // The output interval (float32 times: rounded, so that the slider's steps reach the end).
+  const step = Number(Math.min(...runs.map((r) => (r.n > 1 ? r.time[1] - r.time[0] : 0.01)))
+    .toPrecision(6));
 
   const viewport = document.getElementById('viewport');
   const renderer = new WebGLRenderer({ antialias: true });
@@ -249,10 +252,10 @@ function main() {
     layout: document.getElementById('layout'),
     timeLabel: document.getElementById('time-label'),
   };
-  ui.slider.min = '0';
+  ui.slider.min = String(timelineStart);
   ui.slider.max = String(timelineEnd);
   ui.slider.step = String(step);
-  ui.slider.value = '0';
+  ui.slider.value = String(timelineStart);
   runs.forEach((r, k) => {
     const option = document.createElement('option');
     option.value = String(k);
@@ -268,7 +271,7 @@ function main() {
     });
   }
 
-  let time = 0;
+  let time = timelineStart;
   let playing = false;
   let last = null;
   // Drawn only when something changed (time, camera, layout, what is shown, the window).
@@ -319,7 +322,7 @@ function main() {
   }
 
   ui.play.addEventListener('click', () => {
-    if (!playing && time >= timelineEnd) time = 0;
+    if (!playing && time >= timelineEnd) time = timelineStart;
     setPlaying(!playing);
     redraw();
   });
