@@ -192,3 +192,43 @@ def test_the_offline_browser_catches_what_leaves(tmp_path):
         assert any(e.startswith("pageerror: ") and "late" in e for e in leaky.errors)
     finally:
         leaky.close()
+
+
+def test_replay_of_csvs_a_run_that_ended_early_and_one_run_shown(browser, s1_run, fmu_file,
+                                                                  tmp_path):
+    """replay.py on the CSVs, the unconstrained one cut at 1 s (as a run the FMU stopped):
+    at the slider's end that run stays at its last instant and says so; shown alone, a run
+    takes the whole width."""
+    out, runs = s1_run
+    free = runs[1]
+    keep = free["time"] <= 1.0 + 1e-9
+    with open(tmp_path / "cut.csv", "w", newline="") as f:
+        f.write(",".join(free) + "\n")
+        for row in zip(*[free[name][keep] for name in free]):
+            f.write(",".join(repr(float(x)) for x in row) + "\n")
+    page_file = tmp_path / "replayed.html"
+    done = subprocess.run([sys.executable, str(REPO / "examples" / "replay.py"),
+                           str(out / "front_constrained.csv"), str(tmp_path / "cut.csv"),
+                           "--fmu", str(fmu_file), "--out", str(page_file)],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    page, _ = browser.open(page_file)
+    try:
+        page.focus("#time")
+        page.keyboard.press("End")
+        next_frames(page)
+        assert page.inner_text("#readout-0").splitlines()[1] == "t = 10.00 s"
+        assert page.inner_text("#readout-1").splitlines()[:2] == [
+            "without constraint", "t = 1.00 s (run ended)"]
+        page.select_option("#layout", "1")
+        next_frames(page)
+        assert not page.locator("#readout-0").is_visible()
+        width = page.locator("#viewport").bounding_box()["width"]
+        centre = page.evaluate("([p, k]) => window.replayViewer.project(p, k)",
+                               [[[0.0, 0.0, 0.0]], 1])[0]
+        assert page.evaluate("([p, k]) => window.replayViewer.project(p, k)",
+                             [[[0.0, 0.0, 0.0]], 0]) is None
+        assert 0.25 * width < centre[0] < 0.75 * width  # the origin: mid-page, not mid-half
+        assert browser.errors == [] and browser.blocked == []
+    finally:
+        page.close()

@@ -168,3 +168,19 @@ def test_inlined_text_cannot_end_its_script():
     assert "<title>a &lt;/script&gt; title</title>" in page
     data = re.search(r'<script id="run-data" type="application/json">(.*?)</script>', page, re.S)
     assert json.loads(data.group(1))["model"] == {"label": "</SCRIPT><b>"}
+
+
+def test_run_scenario_writes_the_page_unless_told_not_to(fmu_file, tmp_path):
+    script = REPO / "examples" / "run_scenario.py"
+    for flags, written in (([], True), (["--no-html"], False)):
+        out = tmp_path / ("html" if written else "no_html")
+        done = subprocess.run([sys.executable, str(script), "ground", "--no-constraint",
+                               "--duration", "0.2", "--out", str(out), "--fmu", str(fmu_file),
+                               *flags], capture_output=True, text=True, timeout=300)
+        assert done.returncode == 0, done.stderr
+        assert (out / "ground_snapshots.png").is_file()
+        assert (out / "ground.html").is_file() == written
+        if written:
+            data = page_data(out / "ground.html")
+            assert [r["label"] for r in data["runs"]] == ["without constraint"]
+            assert data["runs"][0]["n"] == 21
