@@ -25,16 +25,18 @@ BACKGROUND_TOLERANCE = 12  # a channel further than this from BACKGROUND: someth
 
 
 class OfflineBrowser:
-    """One headless chromium with a fresh profile (a temporary --user-data-dir)."""
+    """One headless chromium with a fresh profile (a temporary --user-data-dir). Playwright's
+    sync API runs once per thread: a second browser takes the first one's `playwright`."""
 
-    def __init__(self):
+    def __init__(self, playwright=None):
         from playwright.sync_api import sync_playwright
 
         if not CHROMIUM.is_file():
             raise RuntimeError(f"{CHROMIUM} is missing: run scripts/setup.sh (Debian's chromium)")
         self._profile = tempfile.TemporaryDirectory(prefix="vh-chromium-")
-        self._playwright = sync_playwright().start()
-        self.context = self._playwright.chromium.launch_persistent_context(
+        self._own_playwright = playwright is None
+        self.playwright = sync_playwright().start() if playwright is None else playwright
+        self.context = self.playwright.chromium.launch_persistent_context(
             self._profile.name, executable_path=str(CHROMIUM), headless=True, args=CHROMIUM_ARGS,
             viewport=VIEWPORT)
         self.blocked: list = []  # the URLs of the requests that were not file://
@@ -63,7 +65,8 @@ class OfflineBrowser:
 
     def close(self):
         self.context.close()
-        self._playwright.stop()
+        if self._own_playwright:
+            self.playwright.stop()
         self._profile.cleanup()
 
 

@@ -176,14 +176,14 @@ def test_page_size_and_load_time(page, s1_run):
     assert size < MAX_PAGE_BYTES
 
 
-def test_the_offline_browser_catches_what_leaves(tmp_path):
+def test_the_offline_browser_catches_what_leaves(browser, tmp_path):
     """The harness itself: a page that fetches from the network and throws has its request
-    aborted and recorded, and its errors recorded (a browser of its own, not the pages')."""
+    aborted and recorded, and its errors recorded (in a browser of its own, not the pages')."""
     page_file = tmp_path / "leaky.html"
     page_file.write_text("<!DOCTYPE html><html><body><img src='https://example.com/x.png'>"
                          "<script>document.body.dataset.ready = '1'; console.error('boom');"
                          "setTimeout(() => { throw new Error('late'); });</script></body></html>")
-    leaky = OfflineBrowser()
+    leaky = OfflineBrowser(browser.playwright)
     try:
         page, _ = leaky.open(page_file)
         page.wait_for_timeout(300)
