@@ -232,3 +232,26 @@ def test_replay_of_csvs_a_run_that_ended_early_and_one_run_shown(browser, s1_run
         assert browser.errors == [] and browser.blocked == []
     finally:
         page.close()
+
+
+def test_play_runs_at_the_chosen_speed_and_pause_stops(page):
+    """Play at 4x for a moment: the slider moves forward, by at most 4 x the wall time that
+    passed (a loaded machine draws fewer frames, never more time); pause holds it."""
+    import time as clock
+
+    page.select_option("#speed", "4")
+    start = clock.perf_counter()
+    page.click("#play")
+    page.wait_for_timeout(400)
+    page.click("#play")
+    elapsed = clock.perf_counter() - start
+    assert page.inner_text("#play") == "Play"
+    played = float(page.input_value("#time"))
+    assert 0.0 < played <= 4.0 * elapsed
+    page.wait_for_timeout(200)
+    next_frames(page)
+    assert float(page.input_value("#time")) == played
+    # The readout: the last output instant at or before the time played (the slider shows
+    # that time rounded to its 10 ms step).
+    shown = float(re.fullmatch(r"t = (\S+) s", page.inner_text("#readout-0").splitlines()[1])[1])
+    assert played - 0.01 - 1e-9 <= shown <= played + 1e-9
