@@ -53,7 +53,8 @@ def urdf_visuals(urdf: bytes) -> list:
             if sphere is not None:
                 kind, size = "sphere", (float(sphere.get("radius")),)
             elif cylinder is not None:
-                kind, size = "cylinder", (float(cylinder.get("radius")), float(cylinder.get("length")))
+                kind = "cylinder"
+                size = (float(cylinder.get("radius")), float(cylinder.get("length")))
             elif box is not None:
                 kind, size = "box", tuple(float(x) for x in box.get("size").split())
             else:

@@ -92,7 +92,8 @@ def body_pixels(page):
     for k in (0, 1):  # the readouts are HTML over the canvas, not the picture
         r = page.locator(f"#readout-{k}").bounding_box()
         left, top = int(r["x"]) - x0, int(r["y"]) - y0
-        mask[max(top, 0):top + int(r["height"]) + 2, max(left, 0):left + int(r["width"]) + 2] = False
+        bottom, right = top + int(r["height"]) + 2, left + int(r["width"]) + 2
+        mask[max(top, 0):bottom, max(left, 0):right] = False
     viewport = page.locator("#viewport").bounding_box()
     return mask, (x0 - viewport["x"], y0 - viewport["y"])
 
@@ -136,7 +137,8 @@ def test_screenshot_shows_the_standing_body(page, s1_run, model):
         assert (b - t) > 2.0 * (r - l), f"run {run}: {box} is not a standing figure"
         assert (b - t) > 0.25 * panel.shape[0], f"run {run}: {box} too small"
         # The picture's extremes are where the forward kinematics puts the soles and the head.
-        points = projected(page, body_points(model, q_at(columns, 0, model)), run) - origin - [left, 0]
+        points = projected(page, body_points(model, q_at(columns, 0, model)), run)
+        points -= np.asarray(origin) + [left, 0]
         assert abs(b - points[:, 1].max()) <= EDGE_PX, (box, points[:, 1].max())
         assert abs(t - points[:, 1].min()) <= EDGE_PX, (box, points[:, 1].min())
         assert l - EDGE_PX <= points[:, 0].min() and points[:, 0].max() <= r + EDGE_PX
@@ -160,7 +162,8 @@ def test_slider_to_the_end_shows_the_fall(browser, page, s1_run, model):
     assert (before != after).mean() > 0.01  # the unconstrained run's picture changed
     l, t, r, b = bounding_box(after)
     assert (r - l) > 1.5 * (b - t), f"{(l, t, r, b)}: not a body lying on the ground"
-    points = projected(page, body_points(model, q_at(free, -1, model)), 1) - origin - [left, 0]
+    points = projected(page, body_points(model, q_at(free, -1, model)), 1)
+    points -= np.asarray(origin) + [left, 0]
     assert l - EDGE_PX <= points[:, 0].min() and points[:, 0].max() <= r + EDGE_PX
     assert t - EDGE_PX <= points[:, 1].min() and points[:, 1].max() <= b + EDGE_PX
     # ... and it lies: the head within 0.35 m of the ground.

@@ -105,9 +105,8 @@ def test_page_run_carries_the_kinematics(model, short_run):
         for c, link in enumerate(vhfmu.replay_data.CORNER_LINKS):
             np.testing.assert_allclose(corners[i, c], placed[link][1], atol=1e-6)
     assert set(run["series"]) == set(vhfmu.replay_data.SERIES_COLUMNS)
-    np.testing.assert_allclose(decode(run["series"]["contactFn"], (n, 8)),
-                               np.column_stack([short_run[f"contact.fn[{k}]"] for k in range(1, 9)]),
-                               rtol=1e-6)
+    fn = np.column_stack([short_run[f"contact.fn[{k}]"] for k in range(1, 9)])
+    np.testing.assert_allclose(decode(run["series"]["contactFn"], (n, 8)), fn, rtol=1e-6)
     np.testing.assert_allclose(decode(run["series"]["alpha"], (n,)), short_run["constraint.alpha"],
                                rtol=1e-6)
     # The standing VH's soles carry its weight.
@@ -152,7 +151,8 @@ def test_a_missing_or_stale_bundle_says_run_setup(monkeypatch, tmp_path, urdf_pa
     monkeypatch.setattr(replay_page, "VIEWER_BUNDLE", tmp_path / "viewer.bundle.js")
     monkeypatch.setattr(replay_page, "VIEWER_STAMP", tmp_path / "viewer.bundle.sha256")
     runs = [("run", short_run, "run")]
-    with pytest.raises(vhfmu.ViewerBundleError, match=r"is not built .* is missing\): run scripts/setup.sh"):
+    missing = r"is not built .* is missing\): run scripts/setup.sh"
+    with pytest.raises(vhfmu.ViewerBundleError, match=missing):
         vhfmu.write_replay_page(tmp_path / "page.html", urdf_path.read_bytes(), runs, "t")
     (tmp_path / "viewer.bundle.js").write_text("/* built from older sources */")
     (tmp_path / "viewer.bundle.sha256").write_text("0" * 64)
