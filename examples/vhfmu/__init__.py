@@ -6,6 +6,7 @@ What lives here, so that no script repeats it, one module a job:
 - parameters: checking `name=value` parameter overrides against the FMU's parameters;
 - scenarios: the paper's scenarios as input targets (the same formulas as
   model/simulation/scenario.cpp), the input signals, what a run records;
+- levels: issue 15's S4 (palm) and S5 (upright) with the paper's or their own task levels;
 - results: what a run gives back (RunResult, LogMessage, FmuRunError);
 - single_run: one run through fmpy.simulate_fmu (`simulate`);
 - session: many runs on one FMU2Slave instance reused with fmi2Reset (`FmuSession`), with the
@@ -33,6 +34,7 @@ from .dask_worker import SWEEP_KEYS, cached_session, package_zip, sweep_run, war
 from .drawing import VIEW_LABELS, VIEWS, draw_collision_shapes, draw_stick_figure, shape_outline
 from .fmu_file import (DEFAULT_FMU, REPO, REPO_URDF, fmu_path, model_description, open_fmu,
                        urdf_source, variables)
+from .levels import EXTENDED_LEVELS, LEVEL_SCENARIOS, PALM_GAINS, PALM_REACH, level_scenario
 from .kinematics import UrdfJoint, UrdfKinematics, UrdfShape, quaternion_matrix
 from .metrics import METRIC_KEYS, run_metrics
 from .replay_data import MissingColumnError, ReplayModel, find_column
@@ -43,16 +45,18 @@ from .parameters import (describe_parameters, parameter_variables, parse_assignm
                          validate_parameters)
 from .results import (FMI2_DISCARD, FMI2_ERROR, FMI2_FATAL, FMI2_OK, FMI2_WARNING, STATUS_LABELS,
                       FmuRunError, LogMessage, RunResult)
-from .scenarios import (CONSTRAINT_INPUT, GROUND_TARGET_HEIGHT, INPUT_NAMES, OUTPUT_INTERVAL,
-                        RECORDED_PARAMETERS, SCENARIO_DISTANCE, SCENARIOS, TARGET_NAMES,
-                        InitialPose, input_signals, recorded_names, scenario_targets)
+from .scenarios import (CONSTRAINT_INPUT, GROUND_TARGET_HEIGHT, INPUT_NAMES, ORIENTATION_NAMES,
+                        OUTPUT_INTERVAL, RECORDED_PARAMETERS, SCENARIO_DISTANCE, SCENARIOS, TARGET_NAMES,
+                        InitialPose, input_signals, recorded_names, scenario_targets,
+                        with_orientations)
 from .session import FmuSession, read_initial_pose, run_many
 from .single_run import simulate
 
 __all__ = [
-    "CONSTRAINT_INPUT", "DEFAULT_FMU", "FMI2_DISCARD", "FMI2_ERROR", "FMI2_FATAL", "FMI2_OK",
+    "CONSTRAINT_INPUT", "DEFAULT_FMU", "EXTENDED_LEVELS", "LEVEL_SCENARIOS", "PALM_GAINS",
+    "PALM_REACH", "level_scenario", "FMI2_DISCARD", "FMI2_ERROR", "FMI2_FATAL", "FMI2_OK",
     "FMI2_WARNING", "GROUND_TARGET_HEIGHT", "INPUT_NAMES", "METRIC_KEYS", "OUTPUT_INTERVAL",
-    "RECORDED_PARAMETERS", "REPO", "REPO_URDF", "SCENARIO_DISTANCE", "SCENARIOS", "STATUS_LABELS",
+    "ORIENTATION_NAMES", "RECORDED_PARAMETERS", "REPO", "REPO_URDF", "SCENARIO_DISTANCE", "SCENARIOS", "STATUS_LABELS",
     "SWEEP_KEYS", "TARGET_NAMES", "VIEW_LABELS", "VIEWS", "FmuRunError", "FmuSession",
     "InitialPose", "LogMessage", "MissingColumnError", "ReplayModel", "RunResult", "UrdfJoint",
     "UrdfKinematics", "UrdfShape", "UrdfVisual", "ViewerBundleError", "find_column",
@@ -62,5 +66,5 @@ __all__ = [
     "parameter_variables", "parse_assignments", "quaternion_matrix", "read_csv",
     "read_initial_pose", "recorded_names", "run_many", "run_metrics", "scenario_targets",
     "shape_outline", "simulate", "sweep_run", "urdf_source", "validate_parameters", "variables",
-    "warm_worker", "write_csv",
+    "warm_worker", "with_orientations", "write_csv",
 ]

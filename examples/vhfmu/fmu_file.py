@@ -63,12 +63,25 @@ def length(variable) -> int:
     return int(np.prod([int(d.start) for d in variable.dimensions])) if variable.dimensions else 1
 
 
+# FMI 3.0 names the per-priority-level arrays "<base>_levels", because constraint.alpha and
+# energy.bound are scalars there too; FMI 2.0 calls their elements "<base>[k]".
+FMI3_ARRAY_BASES = {f"{base}_levels": base
+                    for base in ("constraint.alpha", "energy.theta", "energy.bound")}
+
+
+def fmi3_array_name(fmi2_base: str) -> str:
+    """The FMI 3.0 array whose elements FMI 2.0 calls "<fmi2_base>[k]"."""
+    return next((a for a, b in FMI3_ARRAY_BASES.items() if b == fmi2_base), fmi2_base)
+
+
 def scalar_names(variable) -> list:
     """The FMI 2.0 names of the values a variable holds: "tau[1]".."tau[39]" for FMI 3.0's
-    array tau, [name] for a scalar. Results use these names for either FMU."""
+    array tau ("constraint.alpha[1]".. for constraint.alpha_levels), [name] for a scalar.
+    Results use these names for either FMU."""
     if not variable.dimensions:
         return [variable.name]
-    return [f"{variable.name}[{k}]" for k in range(1, length(variable) + 1)]
+    base = FMI3_ARRAY_BASES.get(variable.name, variable.name)
+    return [f"{base}[{k}]" for k in range(1, length(variable) + 1)]
 
 
 def open_fmu(path: str | os.PathLike | None, program: str):

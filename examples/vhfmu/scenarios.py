@@ -16,8 +16,12 @@ SCENARIO_DISTANCE = {"front": 2.0, "right": 2.0, "ground": 0.35}
 GROUND_TARGET_HEIGHT = 0.05  # m, S3's hand targets
 
 TARGET_NAMES = tuple(f"target.{task}.{axis}" for task in ("com", "lhand", "rhand") for axis in "xyz")
+# The hands' orientation targets (rotation vectors from the standing orientation, rad); a run
+# that names none holds them at 0, the hands as they stand (the paper's scenarios).
+ORIENTATION_NAMES = tuple(f"target.{hand}.rotation.{axis}" for hand in ("lhand", "rhand")
+                          for axis in "xyz")
 CONSTRAINT_INPUT = "constraint.enabled"
-INPUT_NAMES = TARGET_NAMES + (CONSTRAINT_INPUT,)
+INPUT_NAMES = TARGET_NAMES + ORIENTATION_NAMES + (CONSTRAINT_INPUT,)
 # Recorded besides the outputs so that a CSV says what the run was asked to do.
 RECORDED_PARAMETERS = ("domain.radius",)
 
@@ -56,6 +60,11 @@ def scenario_targets(scenario: str, pose: InitialPose, distance: float | None = 
     return {name: float(value) for name, value in zip(TARGET_NAMES, values)}
 
 
+def with_orientations(targets: Mapping[str, float]) -> dict:
+    """The targets with every orientation input they do not name at 0."""
+    return {**{n: 0.0 for n in ORIENTATION_NAMES}, **targets}
+
+
 def input_signals(targets: Mapping[str, float], constraint: bool, duration: float) -> np.ndarray:
     """fmpy's input format: a structured array with 'time' and one field per input, here the
     inputs held constant from t = 0 on.
@@ -67,9 +76,11 @@ def input_signals(targets: Mapping[str, float], constraint: bool, duration: floa
     Boolean input (its discrete interpolation returns a 2-D table then)."""
     if not duration > 0:
         raise ValueError("the duration must be positive")
-    dtype = [("time", np.float64)] + [(n, np.float64) for n in TARGET_NAMES] + [
+    targets = with_orientations(targets)
+    real_inputs = TARGET_NAMES + ORIENTATION_NAMES
+    dtype = [("time", np.float64)] + [(n, np.float64) for n in real_inputs] + [
         (CONSTRAINT_INPUT, np.bool_)]
-    row = (0.0,) + tuple(float(targets[n]) for n in TARGET_NAMES) + (bool(constraint),)
+    row = (0.0,) + tuple(float(targets[n]) for n in real_inputs) + (bool(constraint),)
     return np.array([row, row], dtype=dtype)
 
 

@@ -17,7 +17,8 @@ from .fmu_file import fmu_path, is_fmi3, kind, model_description, scalar_names, 
 from .parameters import describe_parameters
 from .results import (FMI2_DISCARD, FMI2_FATAL, FmuRunError, RunResult, _logger_recorder,
                       _logger_recorder3)
-from .scenarios import CONSTRAINT_INPUT, INPUT_NAMES, OUTPUT_INTERVAL, InitialPose, recorded_names
+from .scenarios import (CONSTRAINT_INPUT, INPUT_NAMES, OUTPUT_INTERVAL, InitialPose, recorded_names,
+                        with_orientations)
 
 
 class FmuSession:
@@ -243,7 +244,7 @@ class FmuSession:
         start_wall = time.perf_counter()
         duration = float(duration)
         parameters = dict(parameters or {})
-        inputs = dict(targets)
+        inputs = with_orientations(targets)
         inputs[CONSTRAINT_INPUT] = bool(constraint)
         steps = int(round(duration / OUTPUT_INTERVAL))
         rows = np.empty((steps + 2, 1 + len(self._names)))  # +1 for t = 0, +1 for a final sample

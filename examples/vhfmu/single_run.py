@@ -9,7 +9,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from .fmu_file import fmu_path, is_fmi3, model_description, scalar_names
+from .fmu_file import fmi3_array_name, fmu_path, is_fmi3, model_description, scalar_names
 from .results import FmuRunError, RunResult, _logger_recorder, _logger_recorder3
 from .scenarios import OUTPUT_INTERVAL, input_signals, recorded_names
 
@@ -59,7 +59,7 @@ def _reorder(data: np.ndarray, names: Sequence[str]) -> np.ndarray:
         if name in data.dtype.names:
             return data[name]
         array, _, index = name.partition("[")
-        return data[array][:, int(index[:-1]) - 1]
+        return data[fmi3_array_name(array)][:, int(index[:-1]) - 1]
 
     columns = {n: column(n) for n in names}
     out = np.empty(data.shape, dtype=[(n, columns[n].dtype) for n in names])
