@@ -32,7 +32,8 @@ bool sameFixedSettings(const CoSimulationSettings& a, const CoSimulationSettings
          a.plant.body_contact_stiffness == b.plant.body_contact_stiffness &&
          a.plant.fall_duration == b.plant.fall_duration && a.control.period == b.control.period &&
          a.control.posture_frequency == b.control.posture_frequency &&
-         a.control.qp_engine == b.control.qp_engine && a.rtol == b.rtol && a.atol == b.atol &&
+         a.control.qp_engine == b.control.qp_engine &&
+         a.control.task_levels == b.control.task_levels && a.rtol == b.rtol && a.atol == b.atol &&
          a.max_steps == b.max_steps;
 }
 

@@ -13,7 +13,8 @@ from typing import Iterable, Mapping
 
 import numpy as np
 
-from .fmu_file import fmu_path, is_fmi3, kind, model_description, scalar_names, variables
+from .fmu_file import (fmi3_array_name, fmu_path, is_fmi3, kind, model_description, scalar_names,
+                       variables)
 from .parameters import describe_parameters
 from .results import (FMI2_DISCARD, FMI2_FATAL, FmuRunError, RunResult, _logger_recorder,
                       _logger_recorder3)
@@ -331,7 +332,7 @@ class FmuSession:
 
     def _kind(self, name: str) -> str:
         """The FMI 2.0 type of a recorded column (an array element's is its array's)."""
-        v = self._vars.get(name) or self._vars[name.partition("[")[0]]
+        v = self._vars.get(name) or self._vars[fmi3_array_name(name.partition("[")[0])]
         return kind(v)
 
     def close(self):

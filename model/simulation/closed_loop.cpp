@@ -47,10 +47,12 @@ void ClosedLoop::setControllerParameters(const ControllerParameters& parameters)
   const double period = controller_.params.period;
   const double posture_frequency = controller_.params.posture_frequency;
   const QpEngine qp_engine = controller_.params.qp_engine;
+  const TaskLevels task_levels = controller_.params.task_levels;  // checked when built
   controller_.params = parameters;
   controller_.params.period = period;
   controller_.params.posture_frequency = posture_frequency;
   controller_.params.qp_engine = qp_engine;
+  controller_.params.task_levels = task_levels;
 }
 
 const ControllerOutput& ClosedLoop::control(const ControllerTargets& targets,

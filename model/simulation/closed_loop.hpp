@@ -38,8 +38,8 @@ class ClosedLoop {
   double periodStart() const { return static_cast<double>(period_index_) * period(); }
   double periodEnd() const { return static_cast<double>(period_index_ + 1) * period(); }
 
-  // Parameters for the next control() (the period and the posture frequency are ignored: they
-  // are fixed when the loop is built).
+  // Parameters for the next control() (the period, the posture frequency, the QP engine and the
+  // task levels are ignored: they are fixed when the loop is built).
   void setControllerParameters(const ControllerParameters& parameters);
 
   // Everything that the continuation depends on: the period's starting state and warm start,

@@ -64,6 +64,7 @@ void CoSimulation::setControllerParameters(const ControllerParameters& parameter
   parameters_ = parameters;
   parameters_.period = settings_.control.period;
   parameters_.posture_frequency = settings_.control.posture_frequency;
+  parameters_.task_levels = settings_.control.task_levels;
   control_stale_ = true;
   outputs_stale_ = true;
 }

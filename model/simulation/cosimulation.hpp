@@ -66,7 +66,7 @@ class CoSimulation {
 
   // Inputs and tunable parameters for the control instants from now on; set at a control
   // instant, they apply to the period that starts there (direct feedthrough of the held
-  // controller outputs). The period and the posture frequency are fixed.
+  // controller outputs). The period, the posture frequency and the task levels are fixed.
   void setInputs(const CoSimulationInputs& inputs);
   void setControllerParameters(const ControllerParameters& parameters);
   const CoSimulationInputs& inputs() const { return inputs_; }

@@ -43,11 +43,10 @@ ControllerTargets scenarioTargets(Scenario scenario, const ClosedLoop& loop) {
   forwardKinematics(model, data, q);
   updateFramePlacements(model, data);
   const double shoulder_height = data.oMf[model.frameId("l_shoulder_flex_link")].p.z();
-  const Eigen::Vector3d right_shoulder = data.oMf[model.frameId("r_shoulder_flex_link")].p;
   ControllerTargets t = c.initial_targets;
   switch (scenario) {
     case Scenario::kPalm:
-      t.rhand = right_shoulder + Eigen::Vector3d(kPalmReach, 0.0, 0.0);
+      t.rhand = {t.com.x() + kPalmReach, t.rhand.y(), shoulder_height};
       t.rhand_rotation = Eigen::Vector3d(M_PI, 0.0, 0.0);  // 180 deg about the forward axis
       break;
     case Scenario::kFront:

@@ -28,7 +28,12 @@ from fmpy.validation import validate_fmu
 
 import fmu_helpers as H
 
-ARRAYS = {"q": 46, "v": 45, "tau": 39, "contact.fn": 8}
+ARRAYS = {"q": 46, "v": 45, "tau": 39, "contact.fn": 8, "constraint.alpha_levels": 5,
+          "energy.theta_levels": 5, "energy.bound_levels": 5}
+# FMI 2.0's constraint.alpha[k], energy.theta[k], energy.bound[k] (priority levels): their FMI 3.0
+# arrays are "<base>_levels", because constraint.alpha and energy.bound are scalars there too.
+LEVEL_ARRAYS = {"constraint.alpha": "constraint.alpha_levels", "energy.theta": "energy.theta_levels",
+                "energy.bound": "energy.bound_levels"}
 FMI3_FUNCTIONS = (
     "GetVersion SetDebugLogging InstantiateModelExchange InstantiateCoSimulation "
     "InstantiateScheduledExecution FreeInstance EnterInitializationMode ExitInitializationMode "
@@ -145,6 +150,9 @@ def test_fmpy_validation_reports_nothing(fmu3_file, md3):
     for name, n in ARRAYS.items():
         assert [int(d.start) for d in names[name].dimensions] == [n], name
         assert f"{name}[1]" not in names
+    for base in LEVEL_ARRAYS:
+        assert f"{base}[1]" not in names
+    assert names["constraint.alpha"].dimensions == [] and names["energy.bound"].dimensions == []
     assert names["tau"].declaredType.name == "Torque"
     assert names["contact.fn"].declaredType.name == "Force"
     assert names["energy.kinetic"].declaredType.name == "Energy"
@@ -162,7 +170,7 @@ def test_same_scalars_as_fmi2(md, md3):
     for v in md.modelVariables:
         base, _, index = v.name.partition("[")
         if index:
-            array = names3[base]
+            array = names3[LEVEL_ARRAYS.get(base, base)]
             assert array.valueReference + int(index[:-1]) - 1 == v.valueReference, v.name
         else:
             assert names3[v.name].valueReference == v.valueReference, v.name
