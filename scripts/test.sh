@@ -13,9 +13,12 @@ bash scripts/build.sh build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_
 echo "== C++ tests (release)"
 ctest --test-dir build --output-on-failure -j2
 echo "== C++ tests (ASan + UBSan)"
-# The paper's 10 s scenario runs (Paper/*) take ~15x longer under the sanitizers; they run in the
-# release build above, and the closed loop runs here through StandingStill (10 s, every part).
+# The 10 s scenario runs (Paper/*, PaperReference.*: S1-S3; Scenarios/EveryLevel.*,
+# ExtendedBound.*: S1-S5) take ~15x longer under the sanitizers; they run in the release build
+# above, and the closed loop runs here through StandingStill (10 s, every part) and the motion
+# constraint's unit tests (MotionConstraint.*).
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-sanitize --output-on-failure -j2 -E '^Paper/'
+  ctest --test-dir build-sanitize --output-on-failure -j2 \
+  -E '^(Paper/|PaperReference\.|Scenarios/EveryLevel\.|ExtendedBound\.)'
 echo "== Python tests"
 VH_BUILD_DIR="$root/build" .venv/bin/python -m pytest -q tests/python

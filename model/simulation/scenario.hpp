@@ -23,8 +23,8 @@ const char* scenarioName(Scenario scenario);
 // (to the right) at shoulder height; S3 on the ground (z = 0.05 m) 0.35 m in front. Each hand
 // keeps its own initial lateral (S1, S3) or forward (S2) coordinate. S4 (palm): the right hand
 // reaches kPalmReach in front of the CoM at shoulder height (its own lateral coordinate) and
-// turns its palm by 180 deg about the forward axis; the left hand holds. S5 (upright): S2's targets, which turn the
-// trunk (its lean there is 0.078 rad with the paper's levels).
+// turns its palm by 180 deg about the forward axis; the left hand holds. S5 (upright): S2's
+// targets, which turn the trunk (its lean there is 0.078 rad with the paper's levels).
 ControllerTargets scenarioTargets(Scenario scenario, const ClosedLoop& loop);
 inline constexpr double kPalmReach = 0.45;  // m, within the arm's reach
 
