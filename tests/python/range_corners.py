@@ -3,7 +3,8 @@
 others at their start values, plus combined corners that pile up the costly ends. Each corner is
 run as the paper's S1 (hands 2 m ahead, constraint on) through fmpy's FMU2Slave.
 
-Used by tests/python/test_declared_ranges.py (no corner is refused or discarded early) and
+Used by tests/python/test_declared_ranges.py (no corner is refused or discarded early, but
+those that break the task levels' rule, `refusal_expected`, which must be refused saying so) and
 tests/benchmarks/range_corners.py (wall time per simulated second at each corner).
 """
 from __future__ import annotations
@@ -34,6 +35,17 @@ COSTLY_ENDS = {"control.period": "min", "solver.rtol": "min", "solver.atol": "mi
                "contact.damping": "max", "com.kp": "max", "com.kd": "max", "hand.kp": "max",
                "hand.kd": "max", "waist.kp": "max", "waist.kd": "max",
                "posture.frequency": "max", "qp.solver": "max"}
+
+
+def refusal_expected(md, values: Mapping[str, object]) -> str | None:
+    """What the FMU must answer a corner with, if it breaks the one rule that ties variables
+    together (docs/energy_bound.md): level 1 holds the CoM or the waist, the admissible domain
+    every bound below rests on. None if the corner is allowed."""
+    start = {v.name: v.start for v in md.modelVariables}
+    level = {n: int(values.get(n, start.get(n, 0))) for n in ("level.com", "level.waist")}
+    if level["level.com"] != 1 and level["level.waist"] != 1:
+        return "level 1 holds neither the CoM"
+    return None
 
 
 def corners(md) -> list[tuple[str, dict]]:

@@ -76,11 +76,20 @@ def test_refusal_boundaries_are_the_declared_ranges(unzipdir, md):
 def test_every_corner_of_the_declared_ranges_runs(unzipdir, md, initial):
     """Each variable at its min and its max (the others at their start values), and the costly
     ends together: initialization is accepted, S1 runs 0.2 s without fmi2Discard or fmi2Error,
-    and the outputs are finite."""
-    failed = []
+    and the outputs are finite. The corners that break the task levels' rule (level 1 holds the
+    CoM or the waist: level.com at 0 or 5 with the waist at its start, 0) are refused at
+    initialization with a message saying so."""
+    failed, refused = [], 0
     for label, values in RC.corners(md):
         run = RC.run_corner(unzipdir, md, label, values, initial, duration=0.2)
         print(f"{label:<40} {run.status:<9} {run.wall_per_second:8.2f} s/s")
-        if run.status != "ok" or not run.finite:
+        expected = RC.refusal_expected(md, values)
+        if expected is not None:
+            refused += 1
+            if run.status != "refused" or expected not in run.message:
+                failed.append((label, f"{run.status}, expected a refusal: {expected}",
+                               run.message[-400:]))
+        elif run.status != "ok" or not run.finite:
             failed.append((label, run.status, run.message[-400:]))
     assert not failed, failed
+    assert refused == 2, "level.com = 0 and = 5"
