@@ -142,9 +142,11 @@ void Session::opExitInitializationMode(Instance& i) {
   calling(Fn::kExitInitializationMode);
   const fmi2Status s = ctx_.fmi.ExitInitializationMode(i.c);
   // fmi2Error in initialization mode: the simulation cannot be built; the instance is then in
-  // the error state.
+  // the error state. Task levels that break their rule must be refused.
+  const bool must_refuse = allowed && i.m.known && levelsBreakTheRule(i.m);
   check(&i, Fn::kExitInitializationMode, "fmi2ExitInitializationMode()", s,
-        allowed ? bit(fmi2OK) | bit(fmi2Error) : bit(fmi2Error), allowed ? "valid" : "state",
+        allowed && !must_refuse ? bit(fmi2OK) | bit(fmi2Error) : bit(fmi2Error),
+        must_refuse ? "task levels without a domain on level 1" : (allowed ? "valid" : "state"),
         before);
   if (!allowed) return;
   if (s == fmi2OK) {

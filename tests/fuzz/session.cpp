@@ -196,8 +196,23 @@ void Session::suspicious(Instance& i, const std::string& kind, const std::string
   note("SUSPICIOUS " + kind + ": " + detail);
 }
 
+bool Session::levelsBreakTheRule(const InstanceModel& m) const {
+  // docs/energy_bound.md: level 1 holds the CoM or the waist (the domain every bound below
+  // rests on); the FMU refuses to build a simulation otherwise.
+  const auto level = [&](const char* name, double& value) {
+    const DeclaredVariable* v = ctx_.md.find(std::string(name));
+    if (v == nullptr) return false;
+    const std::size_t idx = static_cast<std::size_t>(v - ctx_.md.variables.data());
+    if (!m.value_known[idx]) return false;
+    value = m.value[idx];
+    return true;
+  };
+  double com = 1.0, waist = 0.0;
+  return level("level.com", com) && level("level.waist", waist) && com != 1.0 && waist != 1.0;
+}
+
 void Session::buildRefused(Instance& i, const std::string& call) {
-  if (i.m.body_uncertain || !i.m.known) return;
+  if (i.m.body_uncertain || !i.m.known || levelsBreakTheRule(i.m)) return;
   suspicious(i, "init-error", call + " refused within the declared ranges");
 }
 

@@ -153,6 +153,9 @@ class Session {
   // A refused build (fmi2ExitInitializationMode, an output in initialization mode, a restored
   // state): accepted if the body may not build, else reported as suspicious.
   void buildRefused(Instance& i, const std::string& call);
+  // The known task levels put neither the CoM nor the waist on level 1: building the
+  // simulation must be refused (a rule between variables, which no declared range says).
+  bool levelsBreakTheRule(const InstanceModel& m) const;
   void suspicious(Instance& i, const std::string& kind, const std::string& detail);
 
   // fmi2Get<type> with drawn references, checked; true if it returned values to compare.
