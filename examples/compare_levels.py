@@ -2,7 +2,7 @@
 """Issue 15's two scenarios through VirtualHuman.fmu with fmpy, each with the paper's task levels
 and with its own, and the figure that shows the difference (docs/energy_bound.md).
 
-    python examples/compare_levels.py [--duration S] [--out DIR] [--fmu PATH]
+    python examples/compare_levels.py [--duration S] [--out DIR] [--fmu PATH] [--no-html]
 
 - S4 `palm`: the right hand reaches 0.45 m ahead at shoulder height and turns its palm by 180
   deg. Paper's levels (orientations outside the bound) against the hands' orientations on level 2.
@@ -12,7 +12,8 @@ and with its own, and the figure that shows the difference (docs/energy_bound.md
 Written to DIR (out/): levels_<scenario>_<paper|extended>.csv (every output, 10 ms) and
 levels_palm_upright.png: the CoM's distance from its target with the sphere's radius (S4, S5)
 and the energy left below level 1, B_1 (S4), and the trunk's angle with its admissible angle
-(S5). Each run's figures are printed. Exit status: 0 done, 1 the FMU failed or is missing,
+(S5); levels_<scenario>.html (not with --no-html): the 3-D replay page of both runs side by
+side. Each run's figures are printed. Exit status: 0 done, 1 the FMU failed or is missing,
 2 bad arguments.
 """
 from __future__ import annotations
@@ -41,6 +42,8 @@ def parse_args(argv):
     parser.add_argument("--duration", type=float, default=10.0, help="simulated time, s (10)")
     parser.add_argument("--out", type=Path, default=Path("out"), help="output folder (out/)")
     parser.add_argument("--fmu", help="the FMU (default $VH_FMU or build/fmu/VirtualHuman.fmu)")
+    parser.add_argument("--no-html", action="store_true",
+                        help="do not write the 3-D replay pages levels_<scenario>.html")
     args = parser.parse_args(argv)
     if not args.duration > 0:
         parser.error("--duration must be positive")
@@ -126,6 +129,20 @@ def main(argv=None) -> int:
     figure = args.out / "levels_palm_upright.png"
     plot(runs, float(start["domain.radius"]), float(start["domain.waist_angle"]), figure)
     print(f"figure: {figure}")
+    if not args.no_html:
+        urdf = vhfmu.urdf_source(fmu)
+        for scenario in vhfmu.LEVEL_SCENARIOS:
+            page = args.out / f"levels_{scenario}.html"
+            replayed = [(RUN_LABELS[extended], {n: data[n] for n in data.dtype.names},
+                         f"levels_{scenario}_{'extended' if extended else 'paper'}")
+                        for extended in (False, True)
+                        for data in [runs[scenario, extended].data]]
+            try:
+                size = vhfmu.write_replay_page(page, urdf, replayed, SCENARIO_TITLES[scenario])
+            except vhfmu.ViewerBundleError as e:
+                print(f"compare_levels: {e}", file=sys.stderr)
+                return 1
+            print(f"3-D replay: {page} ({size / 1e6:.1f} MB)")
     return 0
 
 

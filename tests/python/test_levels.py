@@ -10,7 +10,7 @@ priority levels, with both FMUs.
   EB-8 at every output instant, and agree with the paper's scalars.
 - A level assignment without an admissible domain on level 1, and levels out of range, are
   refused with a message naming them; nothing is simulated.
-- examples/compare_levels.py writes its CSVs and figure and prints the figures.
+- examples/compare_levels.py writes its CSVs, figure and replay pages and prints the figures.
 """
 from __future__ import annotations
 
@@ -167,3 +167,6 @@ def test_compare_levels_example_writes_its_files(fmu_file, tmp_path):
             assert len(rows["time"]) == 101
     assert (tmp_path / "levels_palm_upright.png").stat().st_size > 10_000
     assert done.stdout.count("CoM at most") == 4
+    for scenario in vhfmu.LEVEL_SCENARIOS:  # the replay pages, both runs in each
+        page = (tmp_path / f"levels_{scenario}.html").read_text()
+        assert "paper's levels" in page and "issue 15's levels" in page
