@@ -98,8 +98,14 @@ Matrix3 rotatedOrientation(const Eigen::Vector3d& rotation, const Matrix3& stand
   return axisAngleRotation(rotation / angle, angle) * standing;
 }
 
+TaskRotationErrors rotationErrors(const TaskState& state, const TaskGoals& goals) {
+  return {log3(goals.lhand_orientation * state.lhand.R.transpose()),
+          log3(goals.rhand_orientation * state.rhand.R.transpose()),
+          log3(goals.pelvis_orientation * state.pelvis.transpose())};
+}
+
 TaskEnergies taskEnergies(const Controller& controller, const TaskState& state,
-                          const TaskGoals& goals) {
+                          const TaskGoals& goals, const TaskRotationErrors& rotation) {
   const ControllerParameters& p = controller.params;
   TaskEnergies e;
   const auto set = [&](BoundedTask t, double U) { e.U[static_cast<int>(t)] = U; };
@@ -107,21 +113,16 @@ TaskEnergies taskEnergies(const Controller& controller, const TaskState& state,
   e.U_max[static_cast<int>(BoundedTask::kCom)] =
       0.5 * p.com_kp * p.domain_radius * p.domain_radius;  // isotropic K: the sphere of radius r
   // EB-2: 1/2 k theta^2, the potential whose negative gradient is the task's moment k log(.)
-  set(BoundedTask::kWaist,
-      0.5 * p.waist_kp * log3(goals.pelvis_orientation * state.pelvis.transpose()).squaredNorm());
+  set(BoundedTask::kWaist, 0.5 * p.waist_kp * rotation.waist.squaredNorm());
   e.U_max[static_cast<int>(BoundedTask::kWaist)] =
       0.5 * p.waist_kp * p.waist_domain_angle * p.waist_domain_angle;
   const auto posture_error = goals.posture - state.joints;
   set(BoundedTask::kPosture,  // EB-3
       0.5 * posture_error.dot(controller.posture_gains.stiffness.cwiseProduct(posture_error)));
   set(BoundedTask::kLhandPosition, 0.5 * p.hand_kp * (goals.lhand - state.lhand.p).squaredNorm());
-  set(BoundedTask::kLhandOrientation,
-      0.5 * p.hand_kp_rot *
-          log3(goals.lhand_orientation * state.lhand.R.transpose()).squaredNorm());
+  set(BoundedTask::kLhandOrientation, 0.5 * p.hand_kp_rot * rotation.lhand.squaredNorm());
   set(BoundedTask::kRhandPosition, 0.5 * p.hand_kp * (goals.rhand - state.rhand.p).squaredNorm());
-  set(BoundedTask::kRhandOrientation,
-      0.5 * p.hand_kp_rot *
-          log3(goals.rhand_orientation * state.rhand.R.transpose()).squaredNorm());
+  set(BoundedTask::kRhandOrientation, 0.5 * p.hand_kp_rot * rotation.rhand.squaredNorm());
   return e;
 }
 
@@ -146,7 +147,8 @@ void fillHeldGoals(const ControllerOutput& out, TaskGoals& goals) {
 
 double boundedStorage(const Controller& controller, double kinetic_energy, const TaskState& state,
                       const TaskGoals& goals) {
-  const TaskEnergies energies = taskEnergies(controller, state, goals);
+  const TaskEnergies energies =
+      taskEnergies(controller, state, goals, rotationErrors(state, goals));
   double storage = kinetic_energy;
   for (int t = 0; t < kBoundedTaskCount; ++t)
     if (controller.params.task_levels[t] != 0) storage += energies.U[t];
@@ -255,9 +257,11 @@ void computeControl(const Controller& controller, ControllerData& data,
   goals.lhand_orientation = rotatedOrientation(goal.lhand_rotation, controller.lhand_orientation);
   goals.rhand_orientation = rotatedOrientation(goal.rhand_rotation, controller.rhand_orientation);
   goals.pelvis_orientation = controller.pelvis_orientation;
-  goals.posture = controller.posture;
-  out.constraint = motionConstraint(out.kinetic_energy, taskEnergies(controller, state, goals),
-                                    p.task_levels, constraint_enabled);
+  // goals.posture is the controller's posture, set once in ControllerData.
+  const TaskRotationErrors rotation = rotationErrors(state, goals);  // once: bound and wrenches
+  out.constraint =
+      motionConstraint(out.kinetic_energy, taskEnergies(controller, state, goals, rotation),
+                       p.task_levels, constraint_enabled);
   const auto task_alpha = [&](BoundedTask t) {
     return out.constraint.task_alpha[static_cast<int>(t)];
   };

@@ -64,11 +64,18 @@ struct Controller {
 // R^d = exp(r) R_0 (exactly R_0 for r = 0).
 Matrix3 rotatedOrientation(const Eigen::Vector3d& rotation, const Matrix3& standing);
 
+// The orientation errors log(R^d R^T) (world rotation vectors) of the hands and the waist:
+// computed once a period, for the potentials and for the tasks' moments.
+struct TaskRotationErrors {
+  Eigen::Vector3d lhand, rhand, waist;
+};
+TaskRotationErrors rotationErrors(const TaskState& state, const TaskGoals& goals);
+
 // The bounded tasks' potentials (docs/energy_bound.md, EB-1 to EB-3) and admissible maxima:
-// 1/2 k |X^d - X|^2 for positions, 1/2 k theta^2 with theta = |log(R^d R^T)| for orientations,
-// 1/2 e^T K_posture e for the posture.
+// 1/2 k |X^d - X|^2 for positions, 1/2 k theta^2 with theta = |log(R^d R^T)| for orientations
+// (`rotation`, from these state and goals), 1/2 e^T K_posture e for the posture.
 TaskEnergies taskEnergies(const Controller& controller, const TaskState& state,
-                          const TaskGoals& goals);
+                          const TaskGoals& goals, const TaskRotationErrors& rotation);
 
 // The tasks' state from kinematics already computed in `data` (forwardKinematics and
 // updateFramePlacements at q, and the CoM).

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "model_fixture.hpp"
+#include "scenario_metrics.hpp"
 #include "simulation/scenario.hpp"
 
 namespace vh::test {
@@ -155,12 +156,6 @@ const Run& scenarioRun(Scenario scenario, bool constraint) {
                 slot->result.ok ? "ok" : slot->result.message.c_str());
   }
   return *slot;
-}
-
-double maxCoMExcursion(const ScenarioResult& r) {
-  double m = 0.0;
-  for (const ScenarioRow& row : r.rows) m = std::max(m, (row.com - row.com_target).norm());
-  return m;
 }
 
 double meanHandForce(const ScenarioResult& r) {

@@ -11,6 +11,7 @@
 #include "dynamics/center_of_mass.hpp"
 #include "dynamics/kinematics.hpp"
 #include "model_fixture.hpp"
+#include "scenario_metrics.hpp"
 #include "simulation/scenario.hpp"
 
 namespace vh::test {
@@ -109,16 +110,8 @@ const Checked& checkedRun(Scenario scenario, bool extended) {
   return c;
 }
 
-double maxExcursion(const ScenarioResult& r) {
-  double m = 0.0;
-  for (const ScenarioRow& row : r.rows) m = std::max(m, (row.com - row.com_target).norm());
-  return m;
-}
-
 double maxWaistAngle(const ScenarioResult& r) {
-  double m = 0.0;
-  for (const ScenarioRow& row : r.rows) m = std::max(m, row.waist_angle);
-  return m;
+  return largestOver(r, [](const ScenarioRow& row) { return row.waist_angle; });
 }
 
 double minFirstBound(const ScenarioResult& r) {
@@ -165,7 +158,8 @@ TEST(ExtendedBound, PalmTurnWithOrientationInTheBoundKeepsTheCoMsMargin) {
   const Checked& extended = checkedRun(Scenario::kPalm, true);
   ASSERT_TRUE(paper.result.ok && extended.result.ok);
   const double radius = ControllerParameters().domain_radius;
-  const double e_paper = maxExcursion(paper.result), e_extended = maxExcursion(extended.result);
+  const double e_paper = maxCoMExcursion(paper.result),
+               e_extended = maxCoMExcursion(extended.result);
   std::printf(
       "S4: CoM excursion %.4f m (paper's levels) vs %.4f m (orientation in the bound); "
       "smallest B_1 %.3f J vs %.3f J\n",
@@ -190,13 +184,13 @@ TEST(ExtendedBound, ThreeLevelsKeepTheTrunkInItsAdmissibleAngle) {
   std::printf(
       "S5: trunk angle at most %.4f rad (paper's levels) vs %.4f rad (three levels), "
       "admissible %.3f rad; CoM excursion %.4f vs %.4f m; mean right hand force %.1f N\n",
-      w_paper, w_extended, admissible, maxExcursion(paper.result), maxExcursion(extended.result),
-      mean_force);
+      w_paper, w_extended, admissible, maxCoMExcursion(paper.result),
+      maxCoMExcursion(extended.result), mean_force);
   EXPECT_GT(w_paper, admissible);
   for (const ScenarioRow& row : extended.result.rows)
     ASSERT_LE(row.waist_angle, admissible) << "t = " << row.time;
   EXPECT_GT(mean_force, 1.0) << "the hands still reach";
-  EXPECT_LT(maxExcursion(extended.result), ControllerParameters().domain_radius);
+  EXPECT_LT(maxCoMExcursion(extended.result), ControllerParameters().domain_radius);
 }
 
 }  // namespace
