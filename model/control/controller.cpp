@@ -51,7 +51,8 @@ ControllerTargets held_targets(const Eigen::Vector3d& com, const Eigen::Vector3d
 }
 
 // The parts of the QP that change only with the parameters: friction faces (eq. 2c) with the
-// contact margin, bounds (eq. 2d), b_eq = 0; all in the scaled variables y = sqrt(w) F.
+// contact margin, bounds (eq. 2d); all in the scaled variables y = sqrt(w) F. (b_eq is set every
+// period: zero, or the feedforward's known external wrenches.)
 void fillQpConstants(const ControllerParameters& p, QpProblem& problem) {
   problem.b_eq.setZero();
   problem.A_in.setZero();
@@ -191,6 +192,7 @@ ControllerData::ControllerData(const Controller& controller)
       y(Eigen::VectorXd::Zero(QpLayout::kSize)),
       y_feasible(Eigen::VectorXd::Zero(QpLayout::kSize)),
       generalized(Eigen::VectorXd::Zero(controller.plant.model.nv)),
+      external(Eigen::VectorXd::Zero(controller.plant.model.nv)),
       posture_torque(Eigen::VectorXd::Zero(controller.plant.model.nActuated())) {
   for (auto& J : J_contacts) J = Matrix6x::Zero(6, controller.plant.model.nv);
   task_state.joints = Eigen::VectorXd::Zero(controller.plant.model.nActuated());
@@ -201,7 +203,8 @@ ControllerData::ControllerData(const Controller& controller)
 
 void computeControl(const Controller& controller, ControllerData& data,
                     const Eigen::Ref<const Eigen::VectorXd>& y, const ControllerTargets& targets,
-                    bool constraint_enabled, bool fallen, ControllerOutput& out) {
+                    bool constraint_enabled, bool fallen, const InteractionWrenches& interaction,
+                    ControllerOutput& out) {
   const Plant& plant = controller.plant;
   const Model& model = plant.model;
   const ControllerParameters& p = controller.params;
@@ -348,6 +351,18 @@ void computeControl(const Controller& controller, ControllerData& data,
     A.middleCols<3>(QpLayout::kContacts + 3 * j) =
         data.J_contacts[j].topLeftCorner<3, 6>().transpose() / s_contact;
   A.middleCols<6>(QpLayout::kGravity) = Eigen::Matrix<double, 6, 6>::Identity() / s_gravity;
+  // Known external wrenches (feedforward): with them the body's generalized forces are
+  // S^T tau + J_c^T f_c + J_ext^T W_ext, so the root rows of J_ext^T W_ext stand on the right
+  // of eq. 2b, and the actuated rows come off the torques (eq. 5 below).
+  const bool feedforward = p.interaction_feedforward && !interaction.isZero();
+  if (feedforward) {
+    data.external.noalias() = data.J_lhand.transpose() * interaction.lhand;
+    data.external.noalias() += data.J_rhand.transpose() * interaction.rhand;
+    data.external.noalias() += data.J_root.topRows<3>().transpose() * interaction.pelvis_force;
+    problem.b_eq = data.external.head<6>();
+  } else {
+    problem.b_eq.setZero();
+  }
 
   if (targets_finite) {
     out.qp = data.qp.solve(data.y);
@@ -392,6 +407,7 @@ void computeControl(const Controller& controller, ControllerData& data,
       alpha_posture * controller.posture_gains.stiffness.cwiseProduct(posture_error) -
       controller.posture_gains.damping.cwiseProduct(data.v.tail(n));
   out.tau = data.generalized.tail(n) + g.tail(n) + data.posture_torque;
+  if (feedforward) out.tau -= data.external.tail(n);
   lap(mark, timing.torques);
 }
 

@@ -146,6 +146,7 @@ struct ControllerData {
   Eigen::VectorXd y;            // the scaled QP solution, SLSQP's next warm start
   Eigen::VectorXd y_feasible;   // the last solution that passed the KKT check
   Eigen::VectorXd generalized;  // nv
+  Eigen::VectorXd external;     // nv: the interaction wrenches' generalized force (feedforward)
   Eigen::VectorXd posture_torque;
   ControllerTimings timings;
   TaskState task_state;  // the bounded tasks now, and their goals (joint vectors sized once)
@@ -161,9 +162,11 @@ std::array<Eigen::Vector3d, 4> frictionFaceNormals(double mu);
 // One control period at plant state y (the plant's layout). Never throws for numerical
 // trouble: a failed QP is reported in out.qp and out.fallback, and the torques stay finite.
 // `fallen`: the VH has fallen (BalanceMonitor); with relax_when_fallen the controller then only
-// damps the joints (out.relaxed, out.qp.status kNotRun).
+// damps the joints (out.relaxed, out.qp.status kNotRun). `interaction`: a partner's wrenches
+// held over the coming step, compensated when params.interaction_feedforward is on.
 void computeControl(const Controller& controller, ControllerData& data,
                     const Eigen::Ref<const Eigen::VectorXd>& y, const ControllerTargets& targets,
-                    bool constraint_enabled, bool fallen, ControllerOutput& out);
+                    bool constraint_enabled, bool fallen, const InteractionWrenches& interaction,
+                    ControllerOutput& out);
 
 }  // namespace vh

@@ -59,6 +59,11 @@ struct ControllerParameters {
   // paper's controller assumes feet on the ground; on a body lying on its back it drives the
   // joints at their effort limits with no end.
   bool relax_when_fallen = true;
+  // Take a partner's interaction wrenches, held over the coming step, as known external wrenches:
+  // they enter the root equilibrium (eq. 2b) and the torques (eq. 5), so that a held load is
+  // compensated in the period it arrives and not only through the tasks' errors. Off by default:
+  // the paper's controller knows no partner.
+  bool interaction_feedforward = false;
   // Task wrench bounds (eq. 2d), wide by default: forces in N, moments in N m.
   double wrench_force_bound = 2000.0;
   double wrench_moment_bound = 500.0;
@@ -91,6 +96,7 @@ void visitControllerParameters(Archive& a, Parameters& p) {
   a("params.waist_domain_angle", p.waist_domain_angle);
   a("params.constraint_enabled", p.constraint_enabled);
   a("params.relax_when_fallen", p.relax_when_fallen);
+  a("params.interaction_feedforward", p.interaction_feedforward);
   a("params.friction", p.friction);
   a("params.contact_margin", p.contact_margin);
   a("params.wrench_force_bound", p.wrench_force_bound);

@@ -131,6 +131,11 @@ Plant::Plant(Model body, const PlantParameters& parameters)
   for (int j = 0; j < kSoleContactCount; ++j)
     contact_frames[j] = model.frameId(kContactFrameNames[j]);
   foot_bodies = {contacts[0].body, contacts[4].body};
+  hand_frames = {model.frameId("lhand"), model.frameId("rhand")};
+  loaded_bodies = contact_bodies;
+  for (int body : {0, model.frames[hand_frames[0]].body, model.frames[hand_frames[1]].body})
+    if (std::find(loaded_bodies.begin(), loaded_bodies.end(), body) == loaded_bodies.end())
+      loaded_bodies.push_back(body);
   for (int j = 0; j < kSoleContactCount; ++j) {
     if (contacts[j].body != foot_bodies[footOfContact(j)])
       throw ModelError("model '" + model.source +
@@ -173,6 +178,29 @@ void evaluateContacts(const Plant& plant, PlantData& data,
   }
 }
 
+namespace {
+
+// A world wrench [F; M] at a hand frame's origin, as a force on the hand's body in its frame
+// (about the body's origin); returns its power F.v + M.omega (after forwardKinematics with v).
+// A zero wrench is skipped, so that a body without a partner pays nothing for the ports.
+double addHandWrench(const Plant& plant, PlantData& data, InteractionHand hand,
+                     const Vector6& wrench) {
+  if (wrench.isZero(0.0)) return 0.0;
+  const Frame& frame = plant.model.frames[plant.hand_frames[hand]];
+  const SE3& placement = data.dyn.oMi[frame.body];
+  const Vector6& velocity = data.dyn.v[frame.body];  // in the body's frame
+  const Vector3& point = frame.placement.p;
+  const Vector3 force = placement.R.transpose() * wrench.head<3>();
+  const Vector3 moment = placement.R.transpose() * wrench.tail<3>();
+  data.body_forces[frame.body].head<3>() += force;
+  data.body_forces[frame.body].tail<3>() += point.cross(force) + moment;
+  // In the body's axes, as the dot products are frame-independent.
+  return force.dot(velocity.head<3>() + velocity.tail<3>().cross(point)) +
+         moment.dot(velocity.tail<3>());
+}
+
+}  // namespace
+
 int plantDerivative(const Plant& plant, PlantData& data, const PlantInputs& inputs,
                     const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> ydot) {
   const Model& model = plant.model;
@@ -194,9 +222,9 @@ int plantDerivative(const Plant& plant, PlantData& data, const PlantInputs& inpu
   Eigen::VectorXd& force = data.generalized_force;
   force.head<6>().setZero();
   force.tail(n) = data.actuator_torque + data.stop_torque;
-  // The contacts and the push as external forces on their bodies, in the bodies' frames.
-  for (int body : plant.contact_bodies) data.body_forces[body].setZero();
-  data.body_forces[0].setZero();
+  // The contacts and the interaction wrenches as external forces on their bodies, in the
+  // bodies' frames.
+  for (int body : plant.loaded_bodies) data.body_forces[body].setZero();
   for (int j = 0; j < plant.contactCount(); ++j) {
     const ContactResponse& contact = data.contacts[j];
     if (contact.normal_force == 0.0 && contact.force.isZero(0.0)) continue;
@@ -206,7 +234,9 @@ int plantDerivative(const Plant& plant, PlantData& data, const PlantInputs& inpu
     data.body_forces[body].tail<3>() += data.local_points[j].cross(local);
   }
   const SE3& root = data.dyn.oMi[0];
-  data.body_forces[0].head<3>() += root.R.transpose() * inputs.root_force;
+  data.body_forces[0].head<3>() += root.R.transpose() * inputs.interaction.pelvis_force;
+  const double hand_power = addHandWrench(plant, data, kLeftHand, inputs.interaction.lhand) +
+                            addHandWrench(plant, data, kRightHand, inputs.interaction.rhand);
 
   const Eigen::VectorXd& ddq = abaAfterKinematics(model, data.dyn, v, force, data.body_forces);
 
@@ -227,7 +257,7 @@ int plantDerivative(const Plant& plant, PlantData& data, const PlantInputs& inpu
   ydot[s.work + kActuatorWork] = data.actuator_torque.dot(v.tail(n));
   ydot[s.work + kContactWork] = contact_power;
   ydot[s.work + kJointStopWork] = data.stop_torque.dot(v.tail(n));
-  ydot[s.work + kExternalWork] = inputs.root_force.dot(root_velocity);
+  ydot[s.work + kExternalWork] = inputs.interaction.pelvis_force.dot(root_velocity) + hand_power;
   return ydot.allFinite() ? 0 : 1;
 }
 

@@ -13,6 +13,7 @@
 #include "dynamics/aba.hpp"
 #include "multibody/data.hpp"
 #include "multibody/model.hpp"
+#include "plant/interaction.hpp"
 #include "plant/plant_parameters.hpp"
 #include "plant/plant_state.hpp"
 
@@ -39,9 +40,13 @@ struct Plant {
   // The sole corners (lfoot_c1..c4, rfoot_c1..c4: indices 0..7), then the collision spheres.
   std::vector<ContactPoint> contacts;
   std::vector<int> contact_bodies;  // the bodies that carry a contact point, each once
+  // The bodies external forces reach in the right-hand side (contacts, interaction wrenches,
+  // the root), each once: the ones whose force the right-hand side clears.
+  std::vector<int> loaded_bodies;
   StateLayout layout;
   std::array<int, kSoleContactCount> contact_frames;  // the sole corners' frames
   std::array<int, 2> foot_bodies;                     // left, right
+  std::array<int, 2> hand_frames;  // "lhand", "rhand": where the interaction wrenches act
 
   int contactCount() const { return static_cast<int>(contacts.size()); }
   const ContactParameters& contactLaw(int contact) const {
@@ -64,7 +69,8 @@ struct PlantInputs {
   // kHz joint loop, or muscles' intrinsic stiffness): servo_stiffness (servo_reference - theta)
   // - servo_damping theta_dot is added to tau. Zero gains (the default) switch it off.
   Eigen::VectorXd servo_reference, servo_stiffness, servo_damping;
-  Eigen::Vector3d root_force = Eigen::Vector3d::Zero();  // external push at the root origin, world
+  // A partner's wrenches (world axes), applied at every right-hand side evaluation.
+  InteractionWrenches interaction;
 };
 
 // Workspace of the plant's functions; every buffer sized once.
@@ -78,7 +84,7 @@ struct PlantData {
   std::vector<ContactPointState> points;  // per contact point
   std::vector<ContactResponse> contacts;
   std::vector<Vector3> local_points;  // each contact's point in its body's frame
-  BodyForces body_forces;             // external forces of the right-hand side (contacts, push)
+  BodyForces body_forces;  // external forces of the right-hand side (contacts, interaction)
 };
 
 // y' = f(y) with the inputs held. Returns 0, or 1 (recoverable) if the result is not finite.
@@ -106,6 +112,7 @@ struct PlantEnergies {
   std::array<double, kWorkTermCount> work{};
   double total() const { return kinetic + potential; }
   double externalWork() const { return work[0] + work[1] + work[2] + work[3]; }
+  double portWork() const { return work[kExternalWork]; }
 };
 PlantEnergies plantEnergies(const Plant& plant, PlantData& data,
                             const Eigen::Ref<const Eigen::VectorXd>& y);

@@ -7,6 +7,7 @@ namespace vh {
 
 constexpr int kSoleContactCount = 8;  // 4 sole corners per foot
 
+// kExternalWork: the interaction wrenches' work, sum of F.v + M.omega at their points (port work).
 enum WorkTerm { kActuatorWork = 0, kContactWork, kJointStopWork, kExternalWork, kWorkTermCount };
 
 // One bristle anchor (x, y) per contact point: the sole corners, then the body's spheres.

@@ -23,6 +23,7 @@ ClosedLoop::ClosedLoop(const Plant& plant, const ControllerParameters& control,
       output_(plant.model.nActuated()),
       inputs_(plant),
       period_start_state_(initial_state_),
+      hold_start_state_(initial_state_),
       warm_start_(Eigen::VectorXd::Zero(QpLayout::kSize)),
       warm_start_feasible_(Eigen::VectorXd::Zero(QpLayout::kSize)),
       warm_working_set_(Eigen::VectorXi::Zero(control_data_.qp.workingSet().size())) {
@@ -33,6 +34,9 @@ void ClosedLoop::reset() {
   simulator_.reset(0.0, initial_state_);
   period_index_ = -1;
   period_start_state_ = initial_state_;
+  inputs_.interaction = InteractionWrenches();
+  hold_start_time_ = 0.0;
+  hold_start_state_ = initial_state_;
   // Seed the warm start and the fallback's "last feasible" contact forces with the standing
   // solution (all targets at the initial pose), so that a QP failure in the very first period
   // still falls back to forces that carry the weight.
@@ -40,7 +44,7 @@ void ClosedLoop::reset() {
   control_data_.y_feasible.setZero();
   control_data_.qp.workingSet().setZero();  // the active-set engine starts cold
   computeControl(controller_, control_data_, initial_state_, controller_.initial_targets, true,
-                 false, output_);
+                 false, InteractionWrenches(), output_);
 }
 
 void ClosedLoop::setControllerParameters(const ControllerParameters& parameters) {
@@ -73,10 +77,23 @@ const ControllerOutput& ClosedLoop::control(const ControllerTargets& targets,
   // Sampled once per control instant (a recomputation samples nothing new).
   const bool fallen = simulator_.sampleBalance().fallen;
   computeControl(controller_, control_data_, simulator_.state(), targets, constraint_enabled,
-                 fallen, output_);
+                 fallen, inputs_.interaction, output_);
   holdControllerOutput();
-  simulator_.hold(inputs_);
+  holdPlantInputs();
   return output_;
+}
+
+void ClosedLoop::holdPlantInputs() {
+  simulator_.hold(inputs_);
+  hold_start_time_ = simulator_.time();
+  hold_start_state_ = simulator_.state();
+}
+
+void ClosedLoop::setInteraction(const InteractionWrenches& wrenches) {
+  if (wrenches == inputs_.interaction) return;
+  inputs_.interaction = wrenches;
+  // Before the first control instant the plant's inputs are held by control() itself.
+  if (period_index_ >= 0) holdPlantInputs();
 }
 
 void ClosedLoop::holdControllerOutput() {
@@ -100,6 +117,11 @@ template <class Archive, class Self>
 void ClosedLoop::visitMemory(Archive& a, Self& self) {
   a("loop.period_index", self.period_index_);
   a("loop.period_start_state", self.period_start_state_);
+  a("loop.hold_start_time", self.hold_start_time_);
+  a("loop.hold_start_state", self.hold_start_state_);
+  a("loop.interaction.lhand", self.inputs_.interaction.lhand);
+  a("loop.interaction.rhand", self.inputs_.interaction.rhand);
+  a("loop.interaction.pelvis_force", self.inputs_.interaction.pelvis_force);
   a("loop.warm_start", self.warm_start_);
   a("loop.warm_start_feasible", self.warm_start_feasible_);
   a("loop.warm_working_set", self.warm_working_set_);
@@ -170,16 +192,21 @@ void ClosedLoop::restore(SnapshotReader& archive) {
   if (!std::isfinite(time) || period_index_ < -1 ||
       (period_index_ >= 0 && !(time >= periodStart() - slack && time <= periodEnd() + slack)) ||
       (period_index_ < 0 && time != 0.0) || !period_start_state_.allFinite() ||
-      !output_.tau.allFinite())
+      !hold_start_state_.allFinite() || hold_start_state_.size() != period_start_state_.size() ||
+      !(hold_start_time_ <= time + slack) ||
+      (period_index_ >= 0 && !(hold_start_time_ >= periodStart() - slack)) ||
+      !output_.tau.allFinite() || !inputs_.interaction.allFinite())
     throw SnapshotError("the state is inconsistent: t = " + std::to_string(time) +
                         " in control period " + std::to_string(period_index_) +
-                        ", or a non-finite state or torque");
-  // Replay the period from its start with the held torques (CVODE restarts at every control
-  // instant where the torques jump, so its history starts there too). The balance monitor is
-  // sampled at control instants only, so the replay leaves its restored memory alone.
+                        " (inputs held since t = " + std::to_string(hold_start_time_) +
+                        "), or a non-finite state, torque or interaction wrench");
+  // Replay from where the inputs were last held, with the held torques and wrenches (CVODE
+  // restarts at every control instant, and where the wrenches change, so its history starts
+  // there too). The balance monitor is sampled at control instants only, so the replay leaves
+  // its restored memory alone.
   holdControllerOutput();
-  const double start = period_index_ < 0 ? 0.0 : periodStart();
-  simulator_.restartAt(start, period_start_state_, inputs_);
+  const double start = hold_start_time_;
+  simulator_.restartAt(start, hold_start_state_, inputs_);
   if (time > start) {
     const IntegrationStatus replay = simulator_.integrate(time, periodEnd());
     if (!replay.ok || simulator_.time() != time)

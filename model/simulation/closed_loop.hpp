@@ -21,6 +21,12 @@ class ClosedLoop {
   // period): torques for the period that starts now. Called again at the same instant (other
   // targets or parameters), it recomputes from the same warm start, as if called once.
   const ControllerOutput& control(const ControllerTargets& targets, bool constraint_enabled);
+  // A partner's wrenches on the body from the current time on (held until the next call): the
+  // plant restarts here if they change, so that it feels them from now on. They also reach the
+  // controller at the control instants that follow, which takes them as known external wrenches
+  // when interaction_feedforward is on.
+  void setInteraction(const InteractionWrenches& wrenches);
+  const InteractionWrenches& interaction() const { return inputs_.interaction; }
   // The plant to the next control instant with those torques held.
   IntegrationStatus advance() { return advanceTo(periodEnd()); }
   // The plant to t_out, at most the end of the current period; the steps CVODE takes do not
@@ -64,6 +70,8 @@ class ClosedLoop {
   static void visitMemory(Archive& archive, Self& self);
   // The plant's inputs for the controller's output that holds now.
   void holdControllerOutput();
+  // Holds the plant's inputs from the current state on (CVODE restarts there).
+  void holdPlantInputs();
 
   PlantSimulator simulator_;
   Eigen::VectorXd initial_state_;
@@ -73,6 +81,10 @@ class ClosedLoop {
   PlantInputs inputs_;
   long period_index_ = -1;
   Eigen::VectorXd period_start_state_;
+  // Where the plant's inputs were last held (a control instant, or a change of the interaction
+  // wrenches within the period): a restored state replays from here, as CVODE restarted here.
+  double hold_start_time_ = 0.0;
+  Eigen::VectorXd hold_start_state_;
   // The warm start the period's first control() started from, for a recomputation.
   Eigen::VectorXd warm_start_, warm_start_feasible_;
   Eigen::VectorXi warm_working_set_;

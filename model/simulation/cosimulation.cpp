@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "dynamics/center_of_mass.hpp"
+#include "dynamics/configuration.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/kinematics.hpp"
 #include "multibody/urdf_loader.hpp"
@@ -35,6 +36,7 @@ CoSimulation::CoSimulation(const CoSimulationSettings& settings)
   const Model& model = plant_.model;
   lhand_frame_ = model.frameId("lhand");
   rhand_frame_ = model.frameId("rhand");
+  root_frame_ = model.frameId(model.body_names[0]);
   forwardKinematics(model, kinematics_, loop_.initialState().head(model.nq));
   updateFramePlacements(model, kinematics_);
   shoulder_height_ = kinematics_.oMf[model.frameId("l_shoulder_flex_link")].p.z();
@@ -55,8 +57,12 @@ void CoSimulation::reset() {
 
 void CoSimulation::setInputs(const CoSimulationInputs& inputs) {
   if (inputs == inputs_) return;
+  // The interaction wrenches reach the controller only with feedforward: without it, changing
+  // them recomputes nothing at a control instant.
+  if (!inputs.sameTaskInputs(inputs_) ||
+      (parameters_.interaction_feedforward && inputs.interaction != inputs_.interaction))
+    control_stale_ = true;
   inputs_ = inputs;
-  control_stale_ = true;
   outputs_stale_ = true;
 }
 
@@ -91,6 +97,8 @@ IntegrationStatus CoSimulation::advanceTo(double t_end) {
         "cannot advance from t = " + std::to_string(time()) + " to t = " + std::to_string(t_end);
     return status;
   }
+  // Held from here to t_end: the plant feels them from the step's start.
+  loop_.setInteraction(inputs_.interaction);
   while (time() < t_end - snap) {
     ensureControl();
     const double end = loop_.periodEnd();
@@ -128,6 +136,17 @@ void CoSimulation::updateOutputs() {
   updateFramePlacements(model, kinematics_);
   outputs_.lhand = kinematics_.oMf[lhand_frame_].p;
   outputs_.rhand = kinematics_.oMf[rhand_frame_].p;
+  const auto frameMotion = [&](int frame, FrameMotion& motion) {
+    const Vector6 velocity = frameVelocity(model, kinematics_, frame);
+    motion.position = kinematics_.oMf[frame].p;
+    motion.velocity = velocity.head<3>();
+    motion.rotation = log3(kinematics_.oMf[frame].R);
+    motion.angular_velocity = velocity.tail<3>();
+  };
+  frameMotion(lhand_frame_, outputs_.lhand_motion);
+  frameMotion(rhand_frame_, outputs_.rhand_motion);
+  frameMotion(root_frame_, outputs_.pelvis_motion);
+  outputs_.port_work = y[layout.work + kExternalWork];
   outputs_.com_distance = (outputs_.com - inputs_.targets.com).norm();
   outputs_.com_in_domain = outputs_.com_distance <= parameters_.domain_radius;
   outputs_.kinetic_energy = kineticEnergy(model, kinematics_, outputs_.q, outputs_.v);
@@ -152,6 +171,9 @@ void CoSimulation::visitMemory(Archive& a, Self& self) {
   a("inputs.lhand_rotation", self.inputs_.targets.lhand_rotation);
   a("inputs.rhand_rotation", self.inputs_.targets.rhand_rotation);
   a("inputs.constraint_enabled", self.inputs_.constraint_enabled);
+  a("inputs.interaction.lhand", self.inputs_.interaction.lhand);
+  a("inputs.interaction.rhand", self.inputs_.interaction.rhand);
+  a("inputs.interaction.pelvis_force", self.inputs_.interaction.pelvis_force);
   a("control_stale", self.control_stale_);
   visitControllerParameters(a, self.parameters_);
 }

@@ -27,18 +27,35 @@ struct CoSimulationSettings {
 struct CoSimulationInputs {
   ControllerTargets targets;
   bool constraint_enabled = true;
-  bool operator==(const CoSimulationInputs& o) const {
+  // A partner's wrenches, held over each communication step (not only at control instants).
+  InteractionWrenches interaction;
+  // The inputs the controller reads at a control instant (the interaction only with
+  // feedforward, see CoSimulation::setInputs).
+  bool sameTaskInputs(const CoSimulationInputs& o) const {
     return targets.com == o.targets.com && targets.lhand == o.targets.lhand &&
            targets.rhand == o.targets.rhand && targets.lhand_rotation == o.targets.lhand_rotation &&
            targets.rhand_rotation == o.targets.rhand_rotation &&
            constraint_enabled == o.constraint_enabled;
   }
+  bool operator==(const CoSimulationInputs& o) const {
+    return sameTaskInputs(o) && interaction == o.interaction;
+  }
+};
+
+// A frame's motion in world axes: its origin's position and velocity, its orientation as a
+// rotation vector (R = exp([r]x), |r| <= pi) and its angular velocity.
+struct FrameMotion {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero(), velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rotation = Eigen::Vector3d::Zero(), angular_velocity = Eigen::Vector3d::Zero();
 };
 
 // The plant's quantities at the current time (the controller's are held in lastControl()).
 struct CoSimulationOutputs {
   Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d lhand = Eigen::Vector3d::Zero(), rhand = Eigen::Vector3d::Zero();
+  // The interaction ports' points: the hand frames and the root frame (the pelvis).
+  FrameMotion lhand_motion, rhand_motion, pelvis_motion;
+  double port_work = 0.0;     // the interaction wrenches' work since the start
   double com_distance = 0.0;  // |com - target.com|
   bool com_in_domain = true;  // com_distance <= domain radius
   double kinetic_energy = 0.0;
@@ -105,7 +122,7 @@ class CoSimulation {
   ClosedLoop loop_;
   Data kinematics_;
   double shoulder_height_ = 0.0, mass_ = 0.0;
-  int lhand_frame_ = -1, rhand_frame_ = -1;
+  int lhand_frame_ = -1, rhand_frame_ = -1, root_frame_ = -1;
   CoSimulationInputs inputs_;
   ControllerParameters parameters_;
   bool control_stale_ = true;  // inputs or parameters changed since the period's control

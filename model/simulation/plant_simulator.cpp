@@ -75,7 +75,7 @@ void PlantSimulator::hold(const PlantInputs& inputs) {
                     changed(inputs.servo_reference, inputs_.servo_reference) ||
                     changed(inputs.servo_stiffness, inputs_.servo_stiffness) ||
                     changed(inputs.servo_damping, inputs_.servo_damping) ||
-                    changed(inputs.root_force, inputs_.root_force);
+                    inputs.interaction != inputs_.interaction;
   if (options_.reinit_each_advance || (jump && !options_.continue_through_jumps)) {
     restartAt(integrator_.time(), y_, inputs);
   } else {
@@ -99,7 +99,7 @@ void PlantSimulator::copyInputs(const PlantInputs& inputs) {
   inputs_.servo_reference = inputs.servo_reference;
   inputs_.servo_stiffness = inputs.servo_stiffness;
   inputs_.servo_damping = inputs.servo_damping;
-  inputs_.root_force = inputs.root_force;
+  inputs_.interaction = inputs.interaction;
 }
 
 IntegrationStatus PlantSimulator::integrate(double t_out, double t_stop) {

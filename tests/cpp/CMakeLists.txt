@@ -13,6 +13,8 @@ add_executable(vh_unit_tests
   closed_loop_state_test.cpp
   paper_reference_test.cpp
   extended_bound_test.cpp
+  interaction_test.cpp
+  external_work_bound_test.cpp
 )
 target_link_libraries(vh_unit_tests PRIVATE vh_model vh_solver GTest::gtest_main)
 target_compile_definitions(vh_unit_tests PRIVATE VH_DEFAULT_URDF="${VH_URDF}"

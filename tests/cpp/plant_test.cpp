@@ -167,7 +167,7 @@ double pushedTravel(double fraction, double* slip,
   const double push = fraction * params.contact.friction * plant.model.total_mass * 9.81;
   runFor(sim, 1.0, [&](PlantSimulator& s, PlantInputs& inputs) {
     hold(s, inputs);
-    inputs.root_force = Eigen::Vector3d(push, 0.0, 0.0);
+    inputs.interaction.pelvis_force = Eigen::Vector3d(push, 0.0, 0.0);
   });
   EXPECT_FALSE(sim.balance().fallen);
   EXPECT_LT(std::abs(sim.energyBalanceError()), 1e-4 * energyScale(plant));
