@@ -1,8 +1,17 @@
 # The core both FMI layers share: the variable table and the instance (a static library the
 # tests and the model description writer link too); then the FMI 2.0 layer: the shared library
 # VirtualHuman.so and the packed FMU; the FMI 3.0 layer: fmi3/CMakeLists.txt.
-add_library(vh_fmu_interface STATIC variable_table.cpp model_description_fmi3.cpp instance.cpp
-  instance_values.cpp)
+# The table is built area by area (variables/, one file each; variables/areas.hpp says the order).
+add_library(vh_fmu_interface STATIC variable_table.cpp
+  variables/table_builder.cpp
+  variables/task_parameters.cpp variables/levels.cpp variables/plant_parameters.cpp
+  variables/run_parameters.cpp variables/body_parameters.cpp
+  variables/target_inputs.cpp
+  variables/task_outputs.cpp variables/energy_outputs.cpp variables/constraint_outputs.cpp
+  variables/qp_outputs.cpp variables/state_outputs.cpp variables/contact_outputs.cpp
+  variables/status_outputs.cpp
+  model_description_parts.cpp model_description_fmi2.cpp model_description_fmi3.cpp
+  instance.cpp instance_values.cpp)
 target_include_directories(vh_fmu_interface PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vh_fmu_interface PUBLIC vh_model)
 target_compile_definitions(vh_fmu_interface PRIVATE VH_VERSION="${PROJECT_VERSION}")

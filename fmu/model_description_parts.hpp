@@ -1,6 +1,6 @@
-// What the FMI 2.0 and FMI 3.0 modelDescription.xml writers share (variable_table.cpp,
-// model_description_fmi3.cpp): the names of causality and variability, XML escaping, the units,
-// and which inputs an output depends on.
+// What the FMI 2.0 and FMI 3.0 modelDescription.xml writers share (model_description_fmi2.cpp,
+// model_description_fmi3.cpp; defined in model_description_parts.cpp): the names of causality
+// and variability, XML escaping, the units, and which inputs an output depends on.
 #pragma once
 
 #include <string>

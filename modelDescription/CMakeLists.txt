@@ -1,6 +1,6 @@
 # modelDescription.xml (FMI 2.0) and modelDescription-fmi3.xml (FMI 3.0) are generated from the
-# variable table (fmu/variable_table.cpp) by this program; the checked-in copies here are what
-# users read, and tests check they are what the table gives (in the release build: the start values of the targets are computed in floating point).
+# variable table (fmu/variable_table.cpp, fmu/variables/) by this program; the checked-in copies
+# here are what users read, and tests check they are what the table gives (in the release build: the start values of the targets are computed in floating point).
 add_executable(vh_write_model_description write_model_description.cpp)
 target_link_libraries(vh_write_model_description PRIVATE vh_fmu_interface)
 
