@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Issue 15's two scenarios through VirtualHuman.fmu with fmpy, each with the paper's task levels
-and with its own, and the figure that shows the difference (docs/energy_bound.md).
+"""The two scenarios beyond the paper (orientation in the energy bound, three priority levels)
+through VirtualHuman.fmu with fmpy, each with the paper's task levels and with its own, and the
+figure that shows the difference (docs/energy_bound.md).
 
     python examples/compare_levels.py [--duration S] [--out DIR] [--fmu PATH] [--no-html]
 
@@ -31,7 +32,7 @@ import numpy as np  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import vhfmu  # noqa: E402
 
-RUN_LABELS = {False: "paper's levels", True: "issue 15's levels"}
+RUN_LABELS = {False: "paper's levels", True: "extended levels"}
 SCENARIO_TITLES = {"palm": "S4 palm: orientation in the bound",
                    "upright": "S5 upright: CoM > trunk > hands"}
 
@@ -55,7 +56,7 @@ def com_distance(data) -> np.ndarray:
 
 
 def summary(data) -> dict:
-    """The figures the issue asks about, over the whole run."""
+    """The figures that show what the extended levels change, over the whole run."""
     return {"max_com_distance": float(com_distance(data).max()),
             "max_waist_angle": float(np.max(data["waist.angle"])),
             "min_bound_1": float(np.min(data["energy.bound[1]"])),

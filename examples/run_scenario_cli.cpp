@@ -4,8 +4,9 @@
 //                   [--out FILE] [--record-qp FILE] [--urdf FILE] [--rtol R] [--atol A]
 //                   [--qp-solver active-set|slsqp] [--levels paper|extended]
 //
-// --levels extended: the scenario's task levels of issue 15 (palm: the hands' orientations in
-// the bound; upright: CoM > waist > hands); paper (the default): the paper's two levels.
+// --levels extended: the scenario's own task levels, beyond the paper's (palm: the hands'
+// orientations in the bound; upright: CoM > waist > hands); paper (the default): the paper's two
+// levels.
 #include <cstdio>
 #include <cstring>
 #include <exception>

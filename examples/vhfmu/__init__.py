@@ -6,7 +6,8 @@ What lives here, so that no script repeats it, one module a job:
 - parameters: checking `name=value` parameter overrides against the FMU's parameters;
 - scenarios: the paper's scenarios as input targets (the same formulas as
   model/simulation/scenario.cpp), the input signals, what a run records;
-- levels: issue 15's S4 (palm) and S5 (upright) with the paper's or their own task levels;
+- levels: S4 (palm: orientation in the energy bound) and S5 (upright: three priority levels)
+  with the paper's or their own task levels;
 - results: what a run gives back (RunResult, LogMessage, FmuRunError);
 - single_run: one run through fmpy.simulate_fmu (`simulate`);
 - session: many runs on one FMU2Slave instance reused with fmi2Reset (`FmuSession`), with the

@@ -1,4 +1,4 @@
-"""Issue 15's scenarios for the FMU: S4 `palm` (orientation in the energy bound) and S5
+"""The scenarios beyond the paper for the FMU: S4 `palm` (orientation in the energy bound) and S5
 `upright` (three priority levels), each run with the paper's task levels and with its own
 (the same formulas and parameters as model/simulation/scenario.cpp; docs/energy_bound.md).
 

@@ -12,7 +12,8 @@
 
 namespace vh {
 
-// S1-S3 are the paper's; S4 and S5 show what issue 15's extensions change (docs/energy_bound.md).
+// S1-S3 are the paper's; S4 and S5 show what orientation in the energy bound and N priority
+// levels change (docs/energy_bound.md).
 enum class Scenario { kFront, kRight, kGround, kPalm, kUpright };
 
 // "front", "right", "ground", "palm", "upright"
@@ -29,10 +30,9 @@ ControllerTargets scenarioTargets(Scenario scenario, const ClosedLoop& loop);
 inline constexpr double kPalmReach = 0.45;  // m, within the arm's reach
 
 // The controller's parameters for a scenario: the defaults (S4: stiffer hand rotation, see
-// scenario.cpp), with `extended` the task levels
-// its variant of issue 15 is about. S4: the hands' orientations on level 2 with their
-// positions (orientation in the bound). S5: three levels, CoM > waist (trunk upright) > hands
-// and posture. S1-S3, or `extended` false: the paper's levels.
+// scenario.cpp), with `extended` the task levels the scenario is about. S4: the hands'
+// orientations on level 2 with their positions (orientation in the bound). S5: three levels,
+// CoM > waist (trunk upright) > hands and posture. S1-S3, or `extended` false: the paper's levels.
 ControllerParameters scenarioControllerParameters(Scenario scenario, bool extended);
 
 struct ScenarioRow {

@@ -49,7 +49,8 @@ if(NOT VH_SANITIZE)
       ${CMAKE_BINARY_DIR}/fmu/fmi3/VirtualHuman/modelDescription.xml)
 endif()
 
-# The paper's two-level results before issue 15's levels (tests/data/), see paper_reference.hpp.
+# The paper's two-level results from before the orientation targets and priority levels were
+# added (tests/data/), see paper_reference.hpp.
 add_executable(vh_write_paper_reference write_paper_reference.cpp)
 target_link_libraries(vh_write_paper_reference PRIVATE vh_model vh_solver GTest::gtest)
 target_compile_definitions(vh_write_paper_reference PRIVATE VH_DEFAULT_URDF="${VH_URDF}")

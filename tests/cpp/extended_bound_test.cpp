@@ -1,4 +1,4 @@
-// Issue 15: the energy bound with orientation potentials and N priority levels
+// The energy bound with orientation potentials and N priority levels
 // (docs/energy_bound.md). At every control instant of S1-S5 each level's shrunk potentials fit
 // in the energy the levels above left (EB-10), and between instants the storage of the bounded
 // levels, with the period's shrunk targets held, does not rise beyond the work of the plant's

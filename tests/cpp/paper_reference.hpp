@@ -3,7 +3,7 @@
 // FNV-1a hash of their bits, and every 50th instant is kept as text (17 significant digits) so
 // that a mismatch says where and by how much. tests/data/paper_two_level_reference.txt was
 // written by vh_write_paper_reference from the controller before N priority levels and
-// orientation in the bound existed (issue 15); the defaults must reproduce it.
+// orientation in the bound were added; the defaults must reproduce it.
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,7 @@
-// Issue 15's promise: with the paper's two levels and translation only (the default task
-// levels), the controller gives S1-S3 exactly as before N levels and orientation potentials
-// existed. tests/data/paper_two_level_reference.txt holds those results (paper_reference.hpp).
+// What N priority levels and orientation potentials must not change: with the paper's two
+// levels and translation only (the default task levels), the controller gives S1-S3 exactly as
+// before they existed. tests/data/paper_two_level_reference.txt holds those results
+// (paper_reference.hpp).
 #include <fstream>
 #include <sstream>
 

@@ -1,4 +1,4 @@
-"""VirtualHuman.fmu through fmpy, the real client (issue 5).
+"""VirtualHuman.fmu through fmpy, the real client.
 
 1. fmpy's validation and the modelDescription against DESIGN.md's Interface.
 2. The paper's scenarios S1-S3 through fmpy.simulate_fmu (targets as an input time series):

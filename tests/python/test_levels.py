@@ -1,9 +1,9 @@
-"""Issue 15 through the FMU (docs/energy_bound.md): orientation in the energy bound and N
-priority levels, with both FMUs.
+"""Orientation in the energy bound and N priority levels through the FMU (docs/energy_bound.md),
+with both FMUs.
 
 - S4 (palm) and S5 (upright), each with the paper's task levels and with its own, through
   fmpy (examples/vhfmu/levels.py): the same numbers as the C++ runner (vh_run_scenario
-  --levels), and the differences the issue claims: S4's CoM keeps more of its sphere and B_1
+  --levels), and the differences the levels make: S4's CoM keeps more of its sphere and B_1
   stays >= 0 with orientation in the bound; S5's trunk stays within its admissible angle with
   three levels and leaves it without.
 - The per-level outputs (constraint.alpha[k], energy.theta[k], energy.bound[k]) follow EB-6 to
@@ -169,4 +169,4 @@ def test_compare_levels_example_writes_its_files(fmu_file, tmp_path):
     assert done.stdout.count("CoM at most") == 4
     for scenario in vhfmu.LEVEL_SCENARIOS:  # the replay pages, both runs in each
         page = (tmp_path / f"levels_{scenario}.html").read_text()
-        assert "paper's levels" in page and "issue 15's levels" in page
+        assert "paper's levels" in page and "extended levels" in page
