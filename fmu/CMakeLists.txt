@@ -9,7 +9,7 @@ add_library(vh_fmu_interface STATIC variable_table.cpp
   variables/target_inputs.cpp
   variables/task_outputs.cpp variables/energy_outputs.cpp variables/constraint_outputs.cpp
   variables/qp_outputs.cpp variables/state_outputs.cpp variables/contact_outputs.cpp
-  variables/status_outputs.cpp
+  variables/status_outputs.cpp variables/interaction_ports.cpp
   model_description_parts.cpp model_description_fmi2.cpp model_description_fmi3.cpp
   instance.cpp instance_values.cpp)
 target_include_directories(vh_fmu_interface PUBLIC ${CMAKE_SOURCE_DIR})

@@ -78,6 +78,7 @@ std::vector<Variable> buildTable() {
   table::addStateOutputs(b);
   table::addContactOutputs(b);
   table::addStatusOutputs(b);
+  table::addInteractionPorts(b);
   // A new area (the interaction ports) is added here, after the last: see variables/areas.hpp.
   markArrays(b.table);
   return b.table;

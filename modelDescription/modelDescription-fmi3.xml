@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="VirtualHuman"
-  instantiationToken="{fd48c0de-7c83-b577-de8d-a63c316e800e}"
+  instantiationToken="{4dec0e1b-af47-5011-08da-506114b478da}"
   description="A 70 kg virtual human (6 root + 39 joint DoF) on flat ground that keeps its balance while it reaches with its hands: energy-based two-level prioritized control (Liu et al., ROBIO 2011), CVODE integration"
   version="0.1.0"
   generationTool="VirtualHuman 0.1.0 (fmu/variable_table.cpp)"
@@ -56,7 +56,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="256" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="297" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
     <Float64 name="com.kp" valueReference="0" description="CoM task stiffness (high priority); at most 2e4: sqrt(kp / 70 kg) = 17 rad/s, well inside what a 10 ms control period tracks" causality="parameter" variability="tunable" initial="exact" unit="N/m" min="0" max="2e+04" start="1e+03"/>
     <Float64 name="com.kd" valueReference="1" description="CoM task damping; at most 5e3: damping ratio 2 at the largest com.kp" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" max="5e+03" start="5e+02"/>
     <Float64 name="hand.kp" valueReference="2" description="Hand task translational stiffness (low priority; ICRA 2011: 400); at most 1e4, 25 times the paper's" causality="parameter" variability="tunable" initial="exact" unit="N/m" min="0" max="1e+04" start="4e+02"/>
@@ -141,7 +141,7 @@
     <Float64 name="energy.U_hands_constrained" valueReference="79" description="Low-priority potentials at the shrunk targets, control instant (eq. 17)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
     <Float64 name="energy.theta1" valueReference="80" description="Theta1 = E + U_com at the control instant (eq. 14)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
     <Float64 name="energy.bound" valueReference="81" description="Bound U_com_max - Theta1 at the control instant (eq. 15)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
-    <Float64 name="energy.balance_error" valueReference="82" description="(E + V)(t) - (E + V)(0) - work of actuators, contacts and stops" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="energy.balance_error" valueReference="82" description="(E + V)(t) - (E + V)(0) - work of actuators, contacts, stops and interaction ports (energy.port_work)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
     <Float64 name="constraint.alpha" valueReference="83" description="Shrink factor of the low-priority targets (eq. 17): the smallest of constraint.alpha[k]" causality="output" variability="continuous" initial="calculated" unit="1"/>
     <Boolean name="constraint.active" valueReference="84" description="The motion constraint shrinks the targets (alpha &lt; 1)" causality="output" variability="discrete" initial="calculated"/>
     <Float64 name="waist.angle" valueReference="85" description="Angle of the waist (pelvis) from upright at the control instant" causality="output" variability="continuous" initial="calculated" unit="rad"/>
@@ -183,6 +183,47 @@
     <Float64 name="status.fall_time" valueReference="253" description="When the condition that made it a fall began; -1 until status.fallen" causality="output" variability="continuous" initial="calculated" unit="s"/>
     <Boolean name="status.com_in_domain" valueReference="254" description="The CoM is inside its admissible sphere" causality="output" variability="discrete" initial="calculated"/>
     <Int32 name="qp.status" valueReference="255" description="QP of the control instant: 0 solved, 1 inaccurate, 2 failed (fallback: gravity compensation), 3 not run (fallen, control.relax_when_fallen)" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="interaction.feedforward" valueReference="256" description="Take the interaction wrenches held over the coming step as known external wrenches: they enter the QP's root equilibrium (eq. 2b) and the torques (eq. 5), so a held load is compensated in the period it arrives, not only through the tasks' errors" causality="parameter" variability="tunable" initial="exact" start="false"/>
+    <Float64 name="interaction.lhand.force.x" valueReference="257" description="Force of a partner on the left hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-1e+03" max="1e+03" start="0"/>
+    <Float64 name="interaction.lhand.force.y" valueReference="258" description="Force of a partner on the left hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-1e+03" max="1e+03" start="0"/>
+    <Float64 name="interaction.lhand.force.z" valueReference="259" description="Force of a partner on the left hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-1e+03" max="1e+03" start="0"/>
+    <Float64 name="interaction.lhand.moment.x" valueReference="260" description="Moment of a partner on the left hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-2e+02" max="2e+02" start="0"/>
+    <Float64 name="interaction.lhand.moment.y" valueReference="261" description="Moment of a partner on the left hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-2e+02" max="2e+02" start="0"/>
+    <Float64 name="interaction.lhand.moment.z" valueReference="262" description="Moment of a partner on the left hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-2e+02" max="2e+02" start="0"/>
+    <Float64 name="interaction.rhand.force.x" valueReference="263" description="Force of a partner on the right hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-1e+03" max="1e+03" start="0"/>
+    <Float64 name="interaction.rhand.force.y" valueReference="264" description="Force of a partner on the right hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-1e+03" max="1e+03" start="0"/>
+    <Float64 name="interaction.rhand.force.z" valueReference="265" description="Force of a partner on the right hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-1e+03" max="1e+03" start="0"/>
+    <Float64 name="interaction.rhand.moment.x" valueReference="266" description="Moment of a partner on the right hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-2e+02" max="2e+02" start="0"/>
+    <Float64 name="interaction.rhand.moment.y" valueReference="267" description="Moment of a partner on the right hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-2e+02" max="2e+02" start="0"/>
+    <Float64 name="interaction.rhand.moment.z" valueReference="268" description="Moment of a partner on the right hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-2e+02" max="2e+02" start="0"/>
+    <Float64 name="interaction.pelvis.force.x" valueReference="269" description="Force of a partner on the pelvis, at the root frame's origin, world axes, held over the communication step (a push)" causality="input" variability="continuous" declaredType="Force" min="-5e+03" max="5e+03" start="0"/>
+    <Float64 name="interaction.pelvis.force.y" valueReference="270" description="Force of a partner on the pelvis, at the root frame's origin, world axes, held over the communication step (a push)" causality="input" variability="continuous" declaredType="Force" min="-5e+03" max="5e+03" start="0"/>
+    <Float64 name="interaction.pelvis.force.z" valueReference="271" description="Force of a partner on the pelvis, at the root frame's origin, world axes, held over the communication step (a push)" causality="input" variability="continuous" declaredType="Force" min="-5e+03" max="5e+03" start="0"/>
+    <Float64 name="lhand.vx" valueReference="272" description="Velocity of the left hand frame's origin, world axes (vx)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="lhand.vy" valueReference="273" description="Velocity of the left hand frame's origin, world axes (vy)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="lhand.vz" valueReference="274" description="Velocity of the left hand frame's origin, world axes (vz)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="lhand.rotation.x" valueReference="275" description="Orientation of the left hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (x)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="lhand.rotation.y" valueReference="276" description="Orientation of the left hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (y)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="lhand.rotation.z" valueReference="277" description="Orientation of the left hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (z)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="lhand.wx" valueReference="278" description="Angular velocity of the left hand frame, world axes (wx)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="lhand.wy" valueReference="279" description="Angular velocity of the left hand frame, world axes (wy)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="lhand.wz" valueReference="280" description="Angular velocity of the left hand frame, world axes (wz)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rhand.vx" valueReference="281" description="Velocity of the right hand frame's origin, world axes (vx)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="rhand.vy" valueReference="282" description="Velocity of the right hand frame's origin, world axes (vy)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="rhand.vz" valueReference="283" description="Velocity of the right hand frame's origin, world axes (vz)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="rhand.rotation.x" valueReference="284" description="Orientation of the right hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (x)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="rhand.rotation.y" valueReference="285" description="Orientation of the right hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (y)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="rhand.rotation.z" valueReference="286" description="Orientation of the right hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (z)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="rhand.wx" valueReference="287" description="Angular velocity of the right hand frame, world axes (wx)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rhand.wy" valueReference="288" description="Angular velocity of the right hand frame, world axes (wy)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rhand.wz" valueReference="289" description="Angular velocity of the right hand frame, world axes (wz)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="pelvis.x" valueReference="290" description="Position of the root frame's origin (the pelvis), where interaction.pelvis.force acts (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="pelvis.y" valueReference="291" description="Position of the root frame's origin (the pelvis), where interaction.pelvis.force acts (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="pelvis.z" valueReference="292" description="Position of the root frame's origin (the pelvis), where interaction.pelvis.force acts (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="pelvis.vx" valueReference="293" description="Velocity of the root frame's origin, world axes (vx)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="pelvis.vy" valueReference="294" description="Velocity of the root frame's origin, world axes (vy)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="pelvis.vz" valueReference="295" description="Velocity of the root frame's origin, world axes (vz)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="energy.port_work" valueReference="296" description="Work of every interaction input on the body since the start: the integral of F.v + M.w at the hands and F.v at the pelvis; (E + V)(t) - (E + V)(0) - actuator, contact, stop and port work = energy.balance_error" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="63" dependencies=""/>
@@ -201,26 +242,26 @@
     <Output valueReference="76" dependencies=""/>
     <Output valueReference="77" dependencies="47 48 49"/>
     <Output valueReference="78" dependencies="50 51 52 53 54 55 56 57 58 59 60 61"/>
-    <Output valueReference="79" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+    <Output valueReference="79" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
     <Output valueReference="80" dependencies="47 48 49"/>
     <Output valueReference="81" dependencies="47 48 49"/>
     <Output valueReference="82" dependencies=""/>
-    <Output valueReference="83" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
-    <Output valueReference="84" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+    <Output valueReference="83" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
+    <Output valueReference="84" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
     <Output valueReference="85" dependencies=""/>
-    <Output valueReference="86" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
-    <Output valueReference="91" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
-    <Output valueReference="96" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
-    <Output valueReference="101" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
-    <Output valueReference="102" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
-    <Output valueReference="103" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
-    <Output valueReference="104" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
-    <Output valueReference="105" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
-    <Output valueReference="106" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
-    <Output valueReference="107" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
-    <Output valueReference="108" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
-    <Output valueReference="109" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
-    <Output valueReference="110" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+    <Output valueReference="86" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
+    <Output valueReference="91" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
+    <Output valueReference="96" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
+    <Output valueReference="101" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
+    <Output valueReference="102" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
+    <Output valueReference="103" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
+    <Output valueReference="104" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
+    <Output valueReference="105" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
+    <Output valueReference="106" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
+    <Output valueReference="107" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
+    <Output valueReference="108" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
+    <Output valueReference="109" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
+    <Output valueReference="110" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
     <Output valueReference="149" dependencies=""/>
     <Output valueReference="195" dependencies=""/>
     <Output valueReference="240" dependencies=""/>
@@ -231,7 +272,32 @@
     <Output valueReference="252" dependencies=""/>
     <Output valueReference="253" dependencies=""/>
     <Output valueReference="254" dependencies="47 48 49"/>
-    <Output valueReference="255" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62"/>
+    <Output valueReference="255" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
+    <Output valueReference="272" dependencies=""/>
+    <Output valueReference="273" dependencies=""/>
+    <Output valueReference="274" dependencies=""/>
+    <Output valueReference="275" dependencies=""/>
+    <Output valueReference="276" dependencies=""/>
+    <Output valueReference="277" dependencies=""/>
+    <Output valueReference="278" dependencies=""/>
+    <Output valueReference="279" dependencies=""/>
+    <Output valueReference="280" dependencies=""/>
+    <Output valueReference="281" dependencies=""/>
+    <Output valueReference="282" dependencies=""/>
+    <Output valueReference="283" dependencies=""/>
+    <Output valueReference="284" dependencies=""/>
+    <Output valueReference="285" dependencies=""/>
+    <Output valueReference="286" dependencies=""/>
+    <Output valueReference="287" dependencies=""/>
+    <Output valueReference="288" dependencies=""/>
+    <Output valueReference="289" dependencies=""/>
+    <Output valueReference="290" dependencies=""/>
+    <Output valueReference="291" dependencies=""/>
+    <Output valueReference="292" dependencies=""/>
+    <Output valueReference="293" dependencies=""/>
+    <Output valueReference="294" dependencies=""/>
+    <Output valueReference="295" dependencies=""/>
+    <Output valueReference="296" dependencies=""/>
     <InitialUnknown valueReference="36"/>
     <InitialUnknown valueReference="37"/>
     <InitialUnknown valueReference="38"/>
@@ -290,5 +356,30 @@
     <InitialUnknown valueReference="253"/>
     <InitialUnknown valueReference="254"/>
     <InitialUnknown valueReference="255"/>
+    <InitialUnknown valueReference="272"/>
+    <InitialUnknown valueReference="273"/>
+    <InitialUnknown valueReference="274"/>
+    <InitialUnknown valueReference="275"/>
+    <InitialUnknown valueReference="276"/>
+    <InitialUnknown valueReference="277"/>
+    <InitialUnknown valueReference="278"/>
+    <InitialUnknown valueReference="279"/>
+    <InitialUnknown valueReference="280"/>
+    <InitialUnknown valueReference="281"/>
+    <InitialUnknown valueReference="282"/>
+    <InitialUnknown valueReference="283"/>
+    <InitialUnknown valueReference="284"/>
+    <InitialUnknown valueReference="285"/>
+    <InitialUnknown valueReference="286"/>
+    <InitialUnknown valueReference="287"/>
+    <InitialUnknown valueReference="288"/>
+    <InitialUnknown valueReference="289"/>
+    <InitialUnknown valueReference="290"/>
+    <InitialUnknown valueReference="291"/>
+    <InitialUnknown valueReference="292"/>
+    <InitialUnknown valueReference="293"/>
+    <InitialUnknown valueReference="294"/>
+    <InitialUnknown valueReference="295"/>
+    <InitialUnknown valueReference="296"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="VirtualHuman"
-  guid="{fd48c0de-7c83-b577-de8d-a63c316e800e}"
+  guid="{4dec0e1b-af47-5011-08da-506114b478da}"
   description="A 70 kg virtual human (6 root + 39 joint DoF) on flat ground that keeps its balance while it reaches with its hands: energy-based two-level prioritized control (Liu et al., ROBIO 2011), CVODE integration"
   version="0.1.0"
   generationTool="VirtualHuman 0.1.0 (fmu/variable_table.cpp)"
@@ -376,7 +376,7 @@
       <Real unit="J"/>
     </ScalarVariable>
     <!-- 83 -->
-    <ScalarVariable name="energy.balance_error" valueReference="82" description="(E + V)(t) - (E + V)(0) - work of actuators, contacts and stops" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.balance_error" valueReference="82" description="(E + V)(t) - (E + V)(0) - work of actuators, contacts, stops and interaction ports (energy.port_work)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <!-- 84 -->
@@ -1071,6 +1071,170 @@
     <ScalarVariable name="qp.status" valueReference="255" description="QP of the control instant: 0 solved, 1 inaccurate, 2 failed (fallback: gravity compensation), 3 not run (fallen, control.relax_when_fallen)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <!-- 257 -->
+    <ScalarVariable name="interaction.feedforward" valueReference="256" description="Take the interaction wrenches held over the coming step as known external wrenches: they enter the QP's root equilibrium (eq. 2b) and the torques (eq. 5), so a held load is compensated in the period it arrives, not only through the tasks' errors" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 258 -->
+    <ScalarVariable name="interaction.lhand.force.x" valueReference="257" description="Force of a partner on the left hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous">
+      <Real unit="N" min="-1e+03" max="1e+03" start="0"/>
+    </ScalarVariable>
+    <!-- 259 -->
+    <ScalarVariable name="interaction.lhand.force.y" valueReference="258" description="Force of a partner on the left hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous">
+      <Real unit="N" min="-1e+03" max="1e+03" start="0"/>
+    </ScalarVariable>
+    <!-- 260 -->
+    <ScalarVariable name="interaction.lhand.force.z" valueReference="259" description="Force of a partner on the left hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous">
+      <Real unit="N" min="-1e+03" max="1e+03" start="0"/>
+    </ScalarVariable>
+    <!-- 261 -->
+    <ScalarVariable name="interaction.lhand.moment.x" valueReference="260" description="Moment of a partner on the left hand, world axes, held over the communication step" causality="input" variability="continuous">
+      <Real unit="N.m" min="-2e+02" max="2e+02" start="0"/>
+    </ScalarVariable>
+    <!-- 262 -->
+    <ScalarVariable name="interaction.lhand.moment.y" valueReference="261" description="Moment of a partner on the left hand, world axes, held over the communication step" causality="input" variability="continuous">
+      <Real unit="N.m" min="-2e+02" max="2e+02" start="0"/>
+    </ScalarVariable>
+    <!-- 263 -->
+    <ScalarVariable name="interaction.lhand.moment.z" valueReference="262" description="Moment of a partner on the left hand, world axes, held over the communication step" causality="input" variability="continuous">
+      <Real unit="N.m" min="-2e+02" max="2e+02" start="0"/>
+    </ScalarVariable>
+    <!-- 264 -->
+    <ScalarVariable name="interaction.rhand.force.x" valueReference="263" description="Force of a partner on the right hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous">
+      <Real unit="N" min="-1e+03" max="1e+03" start="0"/>
+    </ScalarVariable>
+    <!-- 265 -->
+    <ScalarVariable name="interaction.rhand.force.y" valueReference="264" description="Force of a partner on the right hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous">
+      <Real unit="N" min="-1e+03" max="1e+03" start="0"/>
+    </ScalarVariable>
+    <!-- 266 -->
+    <ScalarVariable name="interaction.rhand.force.z" valueReference="265" description="Force of a partner on the right hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous">
+      <Real unit="N" min="-1e+03" max="1e+03" start="0"/>
+    </ScalarVariable>
+    <!-- 267 -->
+    <ScalarVariable name="interaction.rhand.moment.x" valueReference="266" description="Moment of a partner on the right hand, world axes, held over the communication step" causality="input" variability="continuous">
+      <Real unit="N.m" min="-2e+02" max="2e+02" start="0"/>
+    </ScalarVariable>
+    <!-- 268 -->
+    <ScalarVariable name="interaction.rhand.moment.y" valueReference="267" description="Moment of a partner on the right hand, world axes, held over the communication step" causality="input" variability="continuous">
+      <Real unit="N.m" min="-2e+02" max="2e+02" start="0"/>
+    </ScalarVariable>
+    <!-- 269 -->
+    <ScalarVariable name="interaction.rhand.moment.z" valueReference="268" description="Moment of a partner on the right hand, world axes, held over the communication step" causality="input" variability="continuous">
+      <Real unit="N.m" min="-2e+02" max="2e+02" start="0"/>
+    </ScalarVariable>
+    <!-- 270 -->
+    <ScalarVariable name="interaction.pelvis.force.x" valueReference="269" description="Force of a partner on the pelvis, at the root frame's origin, world axes, held over the communication step (a push)" causality="input" variability="continuous">
+      <Real unit="N" min="-5e+03" max="5e+03" start="0"/>
+    </ScalarVariable>
+    <!-- 271 -->
+    <ScalarVariable name="interaction.pelvis.force.y" valueReference="270" description="Force of a partner on the pelvis, at the root frame's origin, world axes, held over the communication step (a push)" causality="input" variability="continuous">
+      <Real unit="N" min="-5e+03" max="5e+03" start="0"/>
+    </ScalarVariable>
+    <!-- 272 -->
+    <ScalarVariable name="interaction.pelvis.force.z" valueReference="271" description="Force of a partner on the pelvis, at the root frame's origin, world axes, held over the communication step (a push)" causality="input" variability="continuous">
+      <Real unit="N" min="-5e+03" max="5e+03" start="0"/>
+    </ScalarVariable>
+    <!-- 273 -->
+    <ScalarVariable name="lhand.vx" valueReference="272" description="Velocity of the left hand frame's origin, world axes (vx)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 274 -->
+    <ScalarVariable name="lhand.vy" valueReference="273" description="Velocity of the left hand frame's origin, world axes (vy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 275 -->
+    <ScalarVariable name="lhand.vz" valueReference="274" description="Velocity of the left hand frame's origin, world axes (vz)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 276 -->
+    <ScalarVariable name="lhand.rotation.x" valueReference="275" description="Orientation of the left hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 277 -->
+    <ScalarVariable name="lhand.rotation.y" valueReference="276" description="Orientation of the left hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (y)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 278 -->
+    <ScalarVariable name="lhand.rotation.z" valueReference="277" description="Orientation of the left hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 279 -->
+    <ScalarVariable name="lhand.wx" valueReference="278" description="Angular velocity of the left hand frame, world axes (wx)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 280 -->
+    <ScalarVariable name="lhand.wy" valueReference="279" description="Angular velocity of the left hand frame, world axes (wy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 281 -->
+    <ScalarVariable name="lhand.wz" valueReference="280" description="Angular velocity of the left hand frame, world axes (wz)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 282 -->
+    <ScalarVariable name="rhand.vx" valueReference="281" description="Velocity of the right hand frame's origin, world axes (vx)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 283 -->
+    <ScalarVariable name="rhand.vy" valueReference="282" description="Velocity of the right hand frame's origin, world axes (vy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 284 -->
+    <ScalarVariable name="rhand.vz" valueReference="283" description="Velocity of the right hand frame's origin, world axes (vz)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 285 -->
+    <ScalarVariable name="rhand.rotation.x" valueReference="284" description="Orientation of the right hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 286 -->
+    <ScalarVariable name="rhand.rotation.y" valueReference="285" description="Orientation of the right hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (y)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 287 -->
+    <ScalarVariable name="rhand.rotation.z" valueReference="286" description="Orientation of the right hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- 288 -->
+    <ScalarVariable name="rhand.wx" valueReference="287" description="Angular velocity of the right hand frame, world axes (wx)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 289 -->
+    <ScalarVariable name="rhand.wy" valueReference="288" description="Angular velocity of the right hand frame, world axes (wy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 290 -->
+    <ScalarVariable name="rhand.wz" valueReference="289" description="Angular velocity of the right hand frame, world axes (wz)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- 291 -->
+    <ScalarVariable name="pelvis.x" valueReference="290" description="Position of the root frame's origin (the pelvis), where interaction.pelvis.force acts (x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 292 -->
+    <ScalarVariable name="pelvis.y" valueReference="291" description="Position of the root frame's origin (the pelvis), where interaction.pelvis.force acts (y)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 293 -->
+    <ScalarVariable name="pelvis.z" valueReference="292" description="Position of the root frame's origin (the pelvis), where interaction.pelvis.force acts (z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 294 -->
+    <ScalarVariable name="pelvis.vx" valueReference="293" description="Velocity of the root frame's origin, world axes (vx)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 295 -->
+    <ScalarVariable name="pelvis.vy" valueReference="294" description="Velocity of the root frame's origin, world axes (vy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 296 -->
+    <ScalarVariable name="pelvis.vz" valueReference="295" description="Velocity of the root frame's origin, world axes (vz)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- 297 -->
+    <ScalarVariable name="energy.port_work" valueReference="296" description="Work of every interaction input on the body since the start: the integral of F.v + M.w at the hands and F.v at the pelvis; (E + V)(t) - (E + V)(0) - actuator, contact, stop and port work = energy.balance_error" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1090,76 +1254,76 @@
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies="48 49 50"/>
       <Unknown index="79" dependencies="51 52 53 54 55 56 57 58 59 60 61 62"/>
-      <Unknown index="80" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="80" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
       <Unknown index="81" dependencies="48 49 50"/>
       <Unknown index="82" dependencies="48 49 50"/>
       <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="85" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="84" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="85" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
       <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="88" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="89" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="90" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="91" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="92" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="93" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="94" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="95" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="96" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="97" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="98" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="99" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="100" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="101" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="102" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="103" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="104" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="105" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="106" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="107" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="108" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="109" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="110" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="111" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="112" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="113" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="114" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="115" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="116" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="117" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="118" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="119" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="120" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="121" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="122" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="123" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="124" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="125" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="126" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="127" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="128" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="129" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="130" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="131" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="132" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="133" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="134" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="135" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="136" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="137" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="138" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="139" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="140" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="141" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="142" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="143" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="144" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="145" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="146" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="147" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="148" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="149" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="87" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="88" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="89" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="90" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="91" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="92" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="93" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="94" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="95" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="96" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="97" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="98" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="99" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="100" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="101" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="102" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="103" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="104" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="105" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="106" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="107" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="108" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="109" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="110" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="111" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="112" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="113" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="114" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="115" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="116" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="117" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="118" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="119" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="120" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="121" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="122" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="123" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="124" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="125" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="126" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="127" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="128" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="129" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="130" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="131" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="132" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="133" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="134" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="135" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="136" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="137" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="138" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="139" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="140" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="141" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="142" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="143" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="144" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="145" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="146" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="147" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="148" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="149" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
       <Unknown index="150" dependencies=""/>
       <Unknown index="151" dependencies=""/>
       <Unknown index="152" dependencies=""/>
@@ -1266,7 +1430,32 @@
       <Unknown index="253" dependencies=""/>
       <Unknown index="254" dependencies=""/>
       <Unknown index="255" dependencies="48 49 50"/>
-      <Unknown index="256" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="256" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+      <Unknown index="273" dependencies=""/>
+      <Unknown index="274" dependencies=""/>
+      <Unknown index="275" dependencies=""/>
+      <Unknown index="276" dependencies=""/>
+      <Unknown index="277" dependencies=""/>
+      <Unknown index="278" dependencies=""/>
+      <Unknown index="279" dependencies=""/>
+      <Unknown index="280" dependencies=""/>
+      <Unknown index="281" dependencies=""/>
+      <Unknown index="282" dependencies=""/>
+      <Unknown index="283" dependencies=""/>
+      <Unknown index="284" dependencies=""/>
+      <Unknown index="285" dependencies=""/>
+      <Unknown index="286" dependencies=""/>
+      <Unknown index="287" dependencies=""/>
+      <Unknown index="288" dependencies=""/>
+      <Unknown index="289" dependencies=""/>
+      <Unknown index="290" dependencies=""/>
+      <Unknown index="291" dependencies=""/>
+      <Unknown index="292" dependencies=""/>
+      <Unknown index="293" dependencies=""/>
+      <Unknown index="294" dependencies=""/>
+      <Unknown index="295" dependencies=""/>
+      <Unknown index="296" dependencies=""/>
+      <Unknown index="297" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="37"/>
@@ -1473,6 +1662,31 @@
       <Unknown index="254"/>
       <Unknown index="255"/>
       <Unknown index="256"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -29,7 +29,8 @@ void addStateOutputs(Builder& b);       // q, v
 void addContactOutputs(Builder& b);     // ground contacts
 void addStatusOutputs(Builder& b);      // fall, CoM domain, QP status
 
-// The interaction ports go here, after the status outputs, as their own area (a file of their
-// own declaring one addXxx(Builder&) here, called last in buildTable()).
+// A co-simulation partner's connection: wrench inputs at the hands and the pelvis, their motion
+// as outputs, the port work, the feedforward switch.
+void addInteractionPorts(Builder& b);
 
 }  // namespace vh::fmu::table

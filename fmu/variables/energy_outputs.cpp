@@ -27,7 +27,8 @@ void addEnergyOutputs(Builder& b) {
       "Bound U_com_max - Theta1 at the control instant (eq. 15)");
   b.real(
       "energy.balance_error", "J", FT::kNone, [](O o, int) { return o.plant.balance_error; },
-      "(E + V)(t) - (E + V)(0) - work of actuators, contacts and stops");
+      "(E + V)(t) - (E + V)(0) - work of actuators, contacts, stops and interaction ports "
+      "(energy.port_work)");
 }
 
 }  // namespace vh::fmu::table
