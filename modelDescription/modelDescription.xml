@@ -1077,63 +1077,63 @@
     </ScalarVariable>
     <!-- 258 -->
     <ScalarVariable name="interaction.lhand.force.x" valueReference="257" description="Force of a partner on the left hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous">
-      <Real unit="N" min="-1e+03" max="1e+03" start="0"/>
+      <Real unit="N" min="-5e+02" max="5e+02" start="0"/>
     </ScalarVariable>
     <!-- 259 -->
     <ScalarVariable name="interaction.lhand.force.y" valueReference="258" description="Force of a partner on the left hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous">
-      <Real unit="N" min="-1e+03" max="1e+03" start="0"/>
+      <Real unit="N" min="-5e+02" max="5e+02" start="0"/>
     </ScalarVariable>
     <!-- 260 -->
     <ScalarVariable name="interaction.lhand.force.z" valueReference="259" description="Force of a partner on the left hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous">
-      <Real unit="N" min="-1e+03" max="1e+03" start="0"/>
+      <Real unit="N" min="-5e+02" max="5e+02" start="0"/>
     </ScalarVariable>
     <!-- 261 -->
     <ScalarVariable name="interaction.lhand.moment.x" valueReference="260" description="Moment of a partner on the left hand, world axes, held over the communication step" causality="input" variability="continuous">
-      <Real unit="N.m" min="-2e+02" max="2e+02" start="0"/>
+      <Real unit="N.m" min="-1e+02" max="1e+02" start="0"/>
     </ScalarVariable>
     <!-- 262 -->
     <ScalarVariable name="interaction.lhand.moment.y" valueReference="261" description="Moment of a partner on the left hand, world axes, held over the communication step" causality="input" variability="continuous">
-      <Real unit="N.m" min="-2e+02" max="2e+02" start="0"/>
+      <Real unit="N.m" min="-1e+02" max="1e+02" start="0"/>
     </ScalarVariable>
     <!-- 263 -->
     <ScalarVariable name="interaction.lhand.moment.z" valueReference="262" description="Moment of a partner on the left hand, world axes, held over the communication step" causality="input" variability="continuous">
-      <Real unit="N.m" min="-2e+02" max="2e+02" start="0"/>
+      <Real unit="N.m" min="-1e+02" max="1e+02" start="0"/>
     </ScalarVariable>
     <!-- 264 -->
     <ScalarVariable name="interaction.rhand.force.x" valueReference="263" description="Force of a partner on the right hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous">
-      <Real unit="N" min="-1e+03" max="1e+03" start="0"/>
+      <Real unit="N" min="-5e+02" max="5e+02" start="0"/>
     </ScalarVariable>
     <!-- 265 -->
     <ScalarVariable name="interaction.rhand.force.y" valueReference="264" description="Force of a partner on the right hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous">
-      <Real unit="N" min="-1e+03" max="1e+03" start="0"/>
+      <Real unit="N" min="-5e+02" max="5e+02" start="0"/>
     </ScalarVariable>
     <!-- 266 -->
     <ScalarVariable name="interaction.rhand.force.z" valueReference="265" description="Force of a partner on the right hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous">
-      <Real unit="N" min="-1e+03" max="1e+03" start="0"/>
+      <Real unit="N" min="-5e+02" max="5e+02" start="0"/>
     </ScalarVariable>
     <!-- 267 -->
     <ScalarVariable name="interaction.rhand.moment.x" valueReference="266" description="Moment of a partner on the right hand, world axes, held over the communication step" causality="input" variability="continuous">
-      <Real unit="N.m" min="-2e+02" max="2e+02" start="0"/>
+      <Real unit="N.m" min="-1e+02" max="1e+02" start="0"/>
     </ScalarVariable>
     <!-- 268 -->
     <ScalarVariable name="interaction.rhand.moment.y" valueReference="267" description="Moment of a partner on the right hand, world axes, held over the communication step" causality="input" variability="continuous">
-      <Real unit="N.m" min="-2e+02" max="2e+02" start="0"/>
+      <Real unit="N.m" min="-1e+02" max="1e+02" start="0"/>
     </ScalarVariable>
     <!-- 269 -->
     <ScalarVariable name="interaction.rhand.moment.z" valueReference="268" description="Moment of a partner on the right hand, world axes, held over the communication step" causality="input" variability="continuous">
-      <Real unit="N.m" min="-2e+02" max="2e+02" start="0"/>
+      <Real unit="N.m" min="-1e+02" max="1e+02" start="0"/>
     </ScalarVariable>
     <!-- 270 -->
     <ScalarVariable name="interaction.pelvis.force.x" valueReference="269" description="Force of a partner on the pelvis, at the root frame's origin, world axes, held over the communication step (a push)" causality="input" variability="continuous">
-      <Real unit="N" min="-5e+03" max="5e+03" start="0"/>
+      <Real unit="N" min="-1e+03" max="1e+03" start="0"/>
     </ScalarVariable>
     <!-- 271 -->
     <ScalarVariable name="interaction.pelvis.force.y" valueReference="270" description="Force of a partner on the pelvis, at the root frame's origin, world axes, held over the communication step (a push)" causality="input" variability="continuous">
-      <Real unit="N" min="-5e+03" max="5e+03" start="0"/>
+      <Real unit="N" min="-1e+03" max="1e+03" start="0"/>
     </ScalarVariable>
     <!-- 272 -->
     <ScalarVariable name="interaction.pelvis.force.z" valueReference="271" description="Force of a partner on the pelvis, at the root frame's origin, world axes, held over the communication step (a push)" causality="input" variability="continuous">
-      <Real unit="N" min="-5e+03" max="5e+03" start="0"/>
+      <Real unit="N" min="-1e+03" max="1e+03" start="0"/>
     </ScalarVariable>
     <!-- 273 -->
     <ScalarVariable name="lhand.vx" valueReference="272" description="Velocity of the left hand frame's origin, world axes (vx)" causality="output" variability="continuous" initial="calculated">

@@ -16,10 +16,12 @@ namespace {
 constexpr const char* kVelocity[3] = {"vx", "vy", "vz"};
 constexpr const char* kAngularVelocity[3] = {"wx", "wy", "wz"};
 
-// The ranges: a hand can hold or push about 1 kN at most (a grip of two adults' hands); a
-// moment of 200 N m on a hand is past any wrist; the pelvis takes up to 5 kN (a tackle), so a
-// push-recovery study can go well past every fall.
-constexpr double kHandForceMax = 1000.0, kHandMomentMax = 200.0, kPelvisForceMax = 5000.0;
+// The ranges: 500 N on each hand is a strong pull (two such lift the 70 kg body off the
+// ground), 100 N m on a hand is past any wrist's strength, and 1 kN on the pelvis for 0.1 s is
+// a shove no one stands (push recovery ends near 30 N s). Larger forces only fling the body:
+// a tumbling body costs the integrator 10 to 30 times a standing one, so the ranges also bound
+// the work of a step.
+constexpr double kHandForceMax = 500.0, kHandMomentMax = 100.0, kPelvisForceMax = 1000.0;
 
 void addHandWrenchInputs(Builder& b, const char* hand, const char* side, RealRef wrench) {
   for (int i = 0; i < 3; ++i)

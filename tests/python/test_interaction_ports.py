@@ -66,7 +66,7 @@ def test_no_motion_output_depends_directly_on_a_wrench(md, build_dir, fmi3):
 
 BAD_PORT_VALUES = [("interaction.lhand.force.z", math.nan), ("interaction.rhand.moment.x", math.inf),
                    ("interaction.pelvis.force.y", -math.inf), ("interaction.pelvis.force.x", 1e5),
-                   ("interaction.rhand.force.y", -2000.0)]
+                   ("interaction.rhand.force.y", -500.5), ("interaction.lhand.moment.z", 101.0)]
 
 
 @pytest.mark.parametrize("name,value", BAD_PORT_VALUES)
@@ -145,9 +145,9 @@ def test_fmu_state_carries_the_ports(slave):
 
 
 def test_a_knock_over_is_a_reported_fall_not_an_error(slave):
-    """A 1500 N push for 0.2 s: every step succeeds, and status.fallen says what happened."""
+    """A 1000 N push for 0.2 s: every step succeeds, and status.fallen says what happened."""
     slave.initialize()
-    slave.set({"interaction.pelvis.force.x": 1500.0})
+    slave.set({"interaction.pelvis.force.x": 1000.0})
     slave.run(0.0, 0.2, 0.01, record=False)
     slave.set({"interaction.pelvis.force.x": 0.0})
     slave.run(0.2, 3.0, 0.01, record=False)  # raises FMICallException on any non-OK status
