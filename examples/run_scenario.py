@@ -48,7 +48,7 @@ RUN_FILES = {True: "constrained", False: "unconstrained"}
 def parse_args(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("scenario", choices=vhfmu.SCENARIOS)
+    parser.add_argument("scenario", choices=vhfmu.SCENARIOS + ("push",))
     parser.add_argument("--no-constraint", action="store_true",
                         help="run only without the motion constraint")
     parser.add_argument("--duration", type=float, default=10.0, help="simulated time, s (10)")
@@ -58,9 +58,24 @@ def parse_args(argv):
     parser.add_argument("--fmu", help="the FMU (default $VH_FMU or build/fmu/VirtualHuman.fmu)")
     parser.add_argument("--no-html", action="store_true",
                         help="do not write the 3-D replay page <scenario>.html")
+    push = parser.add_argument_group("push (S7): a horizontal force on the pelvis, standing")
+    push.add_argument("--force", type=float, default=vhfmu.DEFAULT_PUSH_FORCE,
+                      help=f"N ({vhfmu.DEFAULT_PUSH_FORCE:g})")
+    push.add_argument("--push-duration", type=float, default=vhfmu.DEFAULT_PUSH_DURATION,
+                      help=f"s ({vhfmu.DEFAULT_PUSH_DURATION:g})")
+    push.add_argument("--push-start", type=float, default=vhfmu.DEFAULT_PUSH_START,
+                      help=f"s ({vhfmu.DEFAULT_PUSH_START:g})")
+    push.add_argument("--direction", type=float, default=0.0,
+                      help="degrees from forward (+x), counter-clockwise seen from above: 90 pushes "
+                           "to the left (0)")
     args = parser.parse_args(argv)
     if not args.duration > 0:
         parser.error("--duration must be positive")
+    if args.scenario == "push":
+        try:
+            args.push = vhfmu.Push(args.force, args.direction, args.push_start, args.push_duration)
+        except ValueError as e:
+            parser.error(str(e))
     return args
 
 
@@ -110,6 +125,32 @@ def plot_com(runs: dict, title: str, path: Path):
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8, loc="best")
     fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def plot_push(runs: dict, push: "vhfmu.Push", path: Path):
+    """S7: the pelvis force, the CoM's distance from its target against the sphere's radius,
+    and the port work (the push's work on the body), over time."""
+    fig, axes = plt.subplots(3, 1, figsize=(7, 7.5), sharex=True)
+    for constrained, data in runs.items():
+        style = "-" if constrained else "--"
+        label = RUN_LABELS[constrained]
+        force = np.hypot(data["interaction.pelvis.force.x"], data["interaction.pelvis.force.y"])
+        axes[0].plot(data["time"], force, style, color="tab:purple", label=label)
+        axes[1].plot(data["time"], data["com.distance"], style, color="tab:green", label=label)
+        axes[2].plot(data["time"], data["energy.port_work"], style, color="tab:red", label=label)
+    radius = next(iter(runs.values()))["domain.radius"][0]
+    axes[1].axhline(radius, color="k", ls=":", label=f"sphere radius ({radius:g} m)")
+    axes[0].set(ylabel="pelvis force (N)",
+                title=f"push: {push.force:g} N for {push.duration:g} s at {push.direction:g} deg "
+                      f"({push.impulse:g} N s)")
+    axes[1].set(ylabel="|CoM - target| (m)")
+    axes[2].set(ylabel="port work (J)", xlabel="time (s)")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -210,12 +251,19 @@ def main(argv=None) -> int:
         return 2
 
     args.out.mkdir(parents=True, exist_ok=True)
+    push = args.scenario == "push"
     try:
         pose = vhfmu.read_initial_pose(fmu, parameters)
-        targets = vhfmu.scenario_targets(args.scenario, pose)
+        targets = (vhfmu.standing_targets(pose) if push
+                   else vhfmu.scenario_targets(args.scenario, pose))
+        session = vhfmu.FmuSession(fmu) if push else None
         runs = {}
         for constrained in ([False] if args.no_constraint else [True, False]):
-            result = vhfmu.simulate(fmu, targets, constrained, args.duration, parameters)
+            if push:  # the push through the pelvis port, set before every step
+                result = vhfmu.push_run(session, args.push, targets, constrained, args.duration,
+                                        parameters)
+            else:
+                result = vhfmu.simulate(fmu, targets, constrained, args.duration, parameters)
             runs[constrained] = result.data
             csv_path = args.out / f"{args.scenario}_{RUN_FILES[constrained]}.csv"
             vhfmu.write_csv(csv_path, result.data)
@@ -230,14 +278,24 @@ def main(argv=None) -> int:
     except vhfmu.FmuRunError as e:
         print(f"run_scenario: the FMU failed: {e}", file=sys.stderr)
         return 1
+    finally:
+        if push:
+            session.close()
 
-    title = f"{args.scenario} (S{vhfmu.SCENARIOS.index(args.scenario) + 1})"
-    plot_forces(runs, title, args.out / f"{args.scenario}_force.png")
+    title = (f"{args.scenario} (S{vhfmu.SCENARIOS.index(args.scenario) + 1})" if not push
+             else "push (S7)")
+    figures = ["com", "snapshots"]
+    if push:
+        plot_push(runs, args.push, args.out / "push_port_work.png")
+        figures.insert(0, "port_work")
+    else:
+        plot_forces(runs, title, args.out / f"{args.scenario}_force.png")
+        figures.insert(0, "force")
     plot_com(runs, title, args.out / f"{args.scenario}_com.png")
     kinematics = vhfmu.UrdfKinematics(parameters.get("model.urdf") or vhfmu.urdf_source(fmu))
     plot_snapshots(runs, kinematics, title, args.out / f"{args.scenario}_snapshots.png",
                    args.duration)
-    print(f"figures: {', '.join(str(args.out / f'{args.scenario}_{k}.png') for k in ('force', 'com', 'snapshots'))}")
+    print(f"figures: {', '.join(str(args.out / f'{args.scenario}_{k}.png') for k in figures)}")
     if not args.no_html:
         page = args.out / f"{args.scenario}.html"
         urdf_path = parameters.get("model.urdf")

@@ -21,7 +21,9 @@ What lives here, so that no script repeats it, one module a job:
 - urdf_visuals: the URDF's visual shapes with their colours, its mass (`urdf_visuals`);
 - replay_data: the runs as the 3-D replay page shows them: link poses by forward kinematics of
   q, the sole corners, the drawn series (`ReplayModel`);
-- replay_page: the self-contained 3-D replay page, viewer and data inlined (`write_replay_page`).
+- replay_page: the self-contained 3-D replay page, viewer and data inlined (`write_replay_page`);
+- push: a push at the pelvis through the interaction port (S7), and the largest push the body
+  survives in a direction (`largest_survived_push`).
 
 Everything the scripts and tests use is re-exported here: `import vhfmu; vhfmu.simulate(...)`.
 
@@ -36,6 +38,9 @@ from .drawing import VIEW_LABELS, VIEWS, draw_collision_shapes, draw_stick_figur
 from .fmu_file import (DEFAULT_FMU, REPO, REPO_URDF, fmu_path, model_description, open_fmu,
                        urdf_source, variables)
 from .levels import EXTENDED_LEVELS, LEVEL_SCENARIOS, PALM_GAINS, PALM_REACH, level_scenario
+from .push import (DEFAULT_PUSH_DURATION, DEFAULT_PUSH_FORCE, DEFAULT_PUSH_START,
+                   PELVIS_FORCE_INPUTS, Push, PushLimit, largest_survived_push, push_run,
+                   standing_targets, survives)
 from .kinematics import UrdfJoint, UrdfKinematics, UrdfShape, quaternion_matrix
 from .metrics import METRIC_KEYS, run_metrics
 from .replay_data import MissingColumnError, ReplayModel, find_column
@@ -46,7 +51,8 @@ from .parameters import (describe_parameters, parameter_variables, parse_assignm
                          validate_parameters)
 from .results import (FMI2_DISCARD, FMI2_ERROR, FMI2_FATAL, FMI2_OK, FMI2_WARNING, STATUS_LABELS,
                       FmuRunError, LogMessage, RunResult)
-from .scenarios import (CONSTRAINT_INPUT, GROUND_TARGET_HEIGHT, INPUT_NAMES, ORIENTATION_NAMES,
+from .scenarios import (CONSTRAINT_INPUT, GROUND_TARGET_HEIGHT, INPUT_NAMES, INTERACTION_NAMES,
+                        ORIENTATION_NAMES,
                         OUTPUT_INTERVAL, RECORDED_PARAMETERS, SCENARIO_DISTANCE, SCENARIOS, TARGET_NAMES,
                         InitialPose, input_signals, recorded_names, scenario_targets,
                         with_orientations)
@@ -56,7 +62,7 @@ from .single_run import simulate
 __all__ = [
     "CONSTRAINT_INPUT", "DEFAULT_FMU", "EXTENDED_LEVELS", "LEVEL_SCENARIOS", "PALM_GAINS",
     "PALM_REACH", "level_scenario", "FMI2_DISCARD", "FMI2_ERROR", "FMI2_FATAL", "FMI2_OK",
-    "FMI2_WARNING", "GROUND_TARGET_HEIGHT", "INPUT_NAMES", "METRIC_KEYS", "OUTPUT_INTERVAL",
+    "FMI2_WARNING", "GROUND_TARGET_HEIGHT", "INPUT_NAMES", "INTERACTION_NAMES", "METRIC_KEYS", "OUTPUT_INTERVAL",
     "ORIENTATION_NAMES", "RECORDED_PARAMETERS", "REPO", "REPO_URDF", "SCENARIO_DISTANCE", "SCENARIOS", "STATUS_LABELS",
     "SWEEP_KEYS", "TARGET_NAMES", "VIEW_LABELS", "VIEWS", "FmuRunError", "FmuSession",
     "InitialPose", "LogMessage", "MissingColumnError", "ReplayModel", "RunResult", "UrdfJoint",
@@ -68,4 +74,6 @@ __all__ = [
     "read_initial_pose", "recorded_names", "run_many", "run_metrics", "scenario_targets",
     "shape_outline", "simulate", "sweep_run", "urdf_source", "validate_parameters", "variables",
     "warm_worker", "with_orientations", "write_csv",
+    "DEFAULT_PUSH_DURATION", "DEFAULT_PUSH_FORCE", "DEFAULT_PUSH_START", "PELVIS_FORCE_INPUTS",
+    "Push", "PushLimit", "largest_survived_push", "push_run", "standing_targets", "survives",
 ]

@@ -90,20 +90,35 @@ class PushLimit:
 def largest_survived_push(session, direction: float, targets: Mapping[str, float],
                           constraint: bool, duration: float = DEFAULT_PUSH_DURATION,
                           ceiling: float = 1000.0, resolution: float = 10.0,
+                          coarse: float = 50.0,
                           parameters: Mapping[str, object] | None = None) -> PushLimit:
-    """Bisection on the force of a `duration` s push in `direction`: the largest that leaves the
-    body standing, to within `resolution` N (at most `ceiling` N, the port's range)."""
+    """The largest force of a `duration` s push in `direction` below the first one that makes
+    the body fall, to within `resolution` N (at most `ceiling` N, the port's range).
+
+    Forces rise by `coarse` N until the first fall, then bisection between the last force
+    survived and that one. Survival is not monotonic in the force: past about the body's weight
+    times the friction coefficient the feet slide out under the push instead of the body tipping
+    over them, and a body sliding on its feet can be upright 2 s later. The first fall is the
+    limit a user means; a bisection over the whole range could land beyond it."""
     def push(force):
         return Push(force=force, direction=direction, duration=duration)
 
-    if not survives(session, push(0.0), targets, constraint, parameters):
+    def standing(force):
+        return survives(session, push(force), targets, constraint, parameters)
+
+    if not standing(0.0):
         return PushLimit(direction, 0.0, 0.0, (None, 0.0))
-    if survives(session, push(ceiling), targets, constraint, parameters):
-        return PushLimit(direction, ceiling, ceiling * duration, (ceiling, None))
-    low, high = 0.0, ceiling
+    low = 0.0
+    while True:
+        high = min(low + coarse, ceiling)
+        if not standing(high):
+            break
+        low = high
+        if low >= ceiling:
+            return PushLimit(direction, ceiling, ceiling * duration, (ceiling, None))
     while high - low > resolution:
         middle = 0.5 * (low + high)
-        if survives(session, push(middle), targets, constraint, parameters):
+        if standing(middle):
             low = middle
         else:
             high = middle

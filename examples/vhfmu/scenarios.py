@@ -20,8 +20,13 @@ TARGET_NAMES = tuple(f"target.{task}.{axis}" for task in ("com", "lhand", "rhand
 # that names none holds them at 0, the hands as they stand (the paper's scenarios).
 ORIENTATION_NAMES = tuple(f"target.{hand}.rotation.{axis}" for hand in ("lhand", "rhand")
                           for axis in "xyz")
+# The interaction ports (a partner's wrenches at the hands and the pelvis, world axes); a run
+# that names none holds them at 0: no partner.
+INTERACTION_NAMES = (tuple(f"interaction.{hand}.{kind}.{axis}" for hand in ("lhand", "rhand")
+                           for kind in ("force", "moment") for axis in "xyz")
+                     + tuple(f"interaction.pelvis.force.{axis}" for axis in "xyz"))
 CONSTRAINT_INPUT = "constraint.enabled"
-INPUT_NAMES = TARGET_NAMES + ORIENTATION_NAMES + (CONSTRAINT_INPUT,)
+INPUT_NAMES = TARGET_NAMES + ORIENTATION_NAMES + INTERACTION_NAMES + (CONSTRAINT_INPUT,)
 # Recorded besides the outputs so that a CSV says what the run was asked to do.
 RECORDED_PARAMETERS = ("domain.radius",)
 
@@ -61,8 +66,8 @@ def scenario_targets(scenario: str, pose: InitialPose, distance: float | None = 
 
 
 def with_orientations(targets: Mapping[str, float]) -> dict:
-    """The targets with every orientation input they do not name at 0."""
-    return {**{n: 0.0 for n in ORIENTATION_NAMES}, **targets}
+    """The targets with every orientation and interaction input they do not name at 0."""
+    return {**{n: 0.0 for n in ORIENTATION_NAMES + INTERACTION_NAMES}, **targets}
 
 
 def input_signals(targets: Mapping[str, float], constraint: bool, duration: float) -> np.ndarray:
@@ -77,7 +82,7 @@ def input_signals(targets: Mapping[str, float], constraint: bool, duration: floa
     if not duration > 0:
         raise ValueError("the duration must be positive")
     targets = with_orientations(targets)
-    real_inputs = TARGET_NAMES + ORIENTATION_NAMES
+    real_inputs = TARGET_NAMES + ORIENTATION_NAMES + INTERACTION_NAMES
     dtype = [("time", np.float64)] + [(n, np.float64) for n in real_inputs] + [
         (CONSTRAINT_INPUT, np.bool_)]
     row = (0.0,) + tuple(float(targets[n]) for n in real_inputs) + (bool(constraint),)

@@ -9,7 +9,7 @@ import os
 import shutil
 import time
 from ctypes import byref, c_bool, c_double, c_int, c_uint
-from typing import Iterable, Mapping
+from typing import Callable, Iterable, Mapping
 
 import numpy as np
 
@@ -152,9 +152,9 @@ class FmuSession:
                 function(component, vrs, len(vrs), values)
             row[cols] = values[:]
 
-    def _set_inputs(self, inputs: Mapping[str, object]):
+    def _set_inputs(self, inputs: Mapping[str, object], setters=None):
         component = self.fmu.component
-        for function, names, vrs, values in self._input_setters:
+        for function, names, vrs, values in setters or self._input_setters:
             for i, name in enumerate(names):
                 values[i] = inputs[name]
             if self.fmi3:
@@ -236,10 +236,13 @@ class FmuSession:
 
     def run(self, targets: Mapping[str, float], constraint: bool = True, duration: float = 10.0,
             parameters: Mapping[str, object] | None = None,
-            stop_at_fall: bool = False) -> RunResult:
+            stop_at_fall: bool = False,
+            timed_inputs: Callable[[float], Mapping[str, float]] | None = None) -> RunResult:
         """One run on this instance; same call sequence and communication points as fmpy's
         simulate_fmu (its step sizes are differences of multiples of the output interval).
-        With stop_at_fall, the stepping stops at the first sample whose status.fallen is true."""
+        With stop_at_fall, the stepping stops at the first sample whose status.fallen is true.
+        `timed_inputs(t)`: further inputs (the interaction ports, say) for the step that starts
+        at t, held over it; every name it gives must be the same at every call."""
         from fmpy.fmi1 import FMICallException
 
         start_wall = time.perf_counter()
@@ -247,12 +250,23 @@ class FmuSession:
         parameters = dict(parameters or {})
         inputs = with_orientations(targets)
         inputs[CONSTRAINT_INPUT] = bool(constraint)
+        timed_setters, constant_setters = None, self._input_setters
+        if timed_inputs is not None:
+            first = dict(timed_inputs(0.0))
+            unknown = [n for n in first if n not in self._vars]
+            if unknown:
+                raise ValueError(f"unknown timed inputs {unknown}")
+            timed_setters = self._make_setters(list(first))
+            constant_setters = self._make_setters([n for n in INPUT_NAMES if n not in first])
         steps = int(round(duration / OUTPUT_INTERVAL))
         rows = np.empty((steps + 2, 1 + len(self._names)))  # +1 for t = 0, +1 for a final sample
 
         self._begin(parameters, duration)
         self._enter_initialization()
-        self._call("setting the inputs", self._set_inputs, inputs)
+        self._call("setting the inputs", self._set_inputs, inputs, constant_setters)
+        if timed_setters is not None:
+            self._call("setting the timed inputs", self._set_inputs, timed_inputs(0.0),
+                       timed_setters)
         self._call("ExitInitializationMode", self.fmu.exitInitializationMode)
         self.runs += 1
 
@@ -265,7 +279,10 @@ class FmuSession:
             next_point = (n + 1) * OUTPUT_INTERVAL
             if next_point > duration and not math.isclose(next_point, duration):
                 next_point = duration
-            self._call("setting the inputs", self._set_inputs, inputs)
+            self._call("setting the inputs", self._set_inputs, inputs, constant_setters)
+            if timed_setters is not None:
+                self._call("setting the timed inputs", self._set_inputs, timed_inputs(t),
+                           timed_setters)
             try:
                 self._do_step(t, next_point - t)
                 t = next_point
