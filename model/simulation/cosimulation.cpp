@@ -76,6 +76,9 @@ void CoSimulation::setControllerParameters(const ControllerParameters& parameter
 }
 
 void CoSimulation::ensureControl() {
+  // The wrenches set for the coming step, before a control instant's feedforward reads them
+  // (outputs read between setting them and the step must not change the step).
+  loop_.setInteraction(inputs_.interaction);
   const bool period_over = loop_.periodIndex() < 0 || loop_.time() >= loop_.periodEnd();
   const bool recompute = control_stale_ && loop_.time() == loop_.periodStart();
   if (!period_over && !recompute) return;

@@ -203,6 +203,27 @@ TEST(Interaction, ZeroWrenchesChangeNothing) {
   EXPECT_EQ(a.outputs().port_work, 0.0);
 }
 
+// A master that reads the outputs after setting the wrenches and before the step (a
+// Gauss-Seidel master reads the partner's inputs from them) gets the same steps as one that does
+// not, with feedforward: the control instant sees the wrenches either way.
+TEST(Interaction, ReadingOutputsBeforeAStepChangesNothing) {
+  CoSimulationSettings settings = defaultSettings();
+  settings.control.interaction_feedforward = true;
+  CoSimulation reading(settings), blind(settings);
+  CoSimulationInputs inputs = reading.inputs();
+  for (int k = 0; k < 40; ++k) {
+    inputs.interaction.lhand[2] = -20.0 - 0.5 * k;
+    inputs.interaction.pelvis_force[0] = 5.0 * std::sin(0.3 * k);
+    reading.setInputs(inputs);
+    blind.setInputs(inputs);
+    (void)reading.outputs();
+    (void)reading.control();
+    ASSERT_TRUE(reading.advanceTo(0.005 * (k + 1)).ok);
+    ASSERT_TRUE(blind.advanceTo(0.005 * (k + 1)).ok);
+    ASSERT_EQ(reading.outputs().q, blind.outputs().q) << "after step " << k;
+  }
+}
+
 // The hands hold a load (25 N down on each, 1 s of 10 ms steps): with feedforward the hands sag
 // less and the CoM moves less than when the load is met only through the tasks' errors.
 TEST(Interaction, FeedforwardCompensatesAHeldLoad) {
