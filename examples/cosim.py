@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""Run an SSP system (an .ssp, or a directory with SystemStructure.ssd) with the Python master
+(examples/vhfmu/cosim_master.py, over fmpy), write one CSV per unit and print the summary:
+
+    .venv/bin/python examples/cosim.py build/ssp/lift.ssp --step 0.001 --algorithm jacobi \
+        --stop-time 5 --output-interval 0.01 --out out/lift
+
+For the lift system (a component `body`), the hand targets rise 0.20 m over 2 s (S6 `lift`,
+vhfmu.lift); --no-lift keeps them at the parameter set's values. --set COMPONENT.NAME=VALUE
+overrides a parameter (e.g. --set box.box.mass=0), --fmu COMPONENT=PATH runs another FMU for a
+component (e.g. body=build/fmu/VirtualHuman-fmi3.fmu).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from vhfmu import cosim_master, lift, ssd_read  # noqa: E402
+
+
+def _value(text: str):
+    lowered = text.strip().lower()
+    if lowered in ("true", "false"):
+        return lowered == "true"
+    try:
+        return int(text)
+    except ValueError:
+        pass
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def _pairs(items, what):
+    result = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        component, dot, name = key.partition(".")
+        if not sep or (what == "--set" and not dot):
+            raise SystemExit(f"{what} {item!r}: expected {'COMPONENT.NAME' if what == '--set' else 'COMPONENT'}=VALUE")
+        result.setdefault(component, {})[name] = value if what == "--fmu" else _value(value)
+    return result
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("system", help="an .ssp file, or a directory with SystemStructure.ssd")
+    parser.add_argument("--step", type=float, default=1e-3, help="communication step (s)")
+    parser.add_argument("--algorithm", choices=cosim_master.ALGORITHMS, default="jacobi")
+    parser.add_argument("--stop-time", type=float, help="default: the SSD's DefaultExperiment")
+    parser.add_argument("--output-interval", type=float, default=0.01,
+                        help="recording interval (s), a multiple of the step")
+    parser.add_argument("--out", default="out/cosim", help="directory of the CSVs")
+    parser.add_argument("--set", action="append", default=[], metavar="COMPONENT.NAME=VALUE")
+    parser.add_argument("--fmu", action="append", default=[], metavar="COMPONENT=PATH")
+    parser.add_argument("--no-lift", action="store_true",
+                        help="no time-varying hand targets for a `body` component")
+    args = parser.parse_args(argv)
+
+    system = ssd_read.read_system(args.system)
+    fmus = {c: v[""] for c, v in _pairs(args.fmu, "--fmu").items()}
+    inputs = None
+    names = [c.name for c in system.components]
+    if lift.BODY in names and not args.no_lift:
+        import fmpy
+        body = fmus.get(lift.BODY, system.component(lift.BODY).path)
+        inputs = lift.lift_inputs(lift.initial_hand_targets(fmpy.read_model_description(str(body))))
+    master = cosim_master.CosimMaster(system, step_size=args.step, algorithm=args.algorithm,
+                                      inputs=inputs, parameters=_pairs(args.set, "--set"),
+                                      fmus=fmus)
+    result = master.run(args.stop_time, args.output_interval)
+    paths = cosim_master.write_results(result, args.out)
+    summary = dict(result.summary, step=args.step, algorithm=args.algorithm,
+                   wall_time_s=round(result.wall_time, 3), csv=[str(p) for p in paths])
+    print(json.dumps(summary, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
