@@ -5,12 +5,16 @@ Every call it makes is in this file, so a result of another engine is compared w
 sequence of calls (same algorithm, same step, same initialization), and the checks that need
 the insides (each unit's port work, FMU states) have them.
 
-The sequence, for step size h and communication points t_k = t_0 + k h (computed, not summed):
+The sequence, for step size h and communication points t_k = t_0 + k h (computed from an
+integer nanosecond clock, as libcosim's, not summed):
 - initialization: instantiate every unit, setupExperiment (FMI 2.0), the parameter set (start
   values, in the instantiated state), enterInitializationMode, the external inputs at t_0, then
-  as many rounds of output -> input transfer as there are units (so that values pass through a
-  chain of units), exitInitializationMode, one more transfer;
-- Jacobi: every unit gets its inputs from the outputs at t_k, then every unit steps;
+  as many rounds of output -> input exchange as there are units (so that values pass through a
+  chain of units), exitInitializationMode, one more exchange;
+- Jacobi: every connected output is read at t_k (all of them before any input is set: an
+  output with direct feedthrough, like the box's grip force, is read with the inputs it had
+  during the step), then every input is set, then every unit steps. This is what libcosim's
+  and Ecos's fixed-step algorithms do;
 - Gauss-Seidel: the units step in order (the SSD's, or `order`), each first taking its inputs
   from the outputs as they are then: units earlier in the order already at t_{k+1};
 - external inputs (signals no unit provides, e.g. the lift's hand targets) are an input function
@@ -34,6 +38,7 @@ import numpy as np
 from .ssd_read import SystemStructure, read_system
 
 ALGORITHMS = ("jacobi", "gauss-seidel")
+NANOSECONDS = 1_000_000_000
 InputFunction = Callable[[float], Mapping[tuple, object]]
 
 
@@ -199,9 +204,23 @@ class _Link:
     target_groups: list
     count: int
 
+    def read(self) -> list:
+        return self.source.get_groups(self.source_groups, self.count)
+
+    def write(self, values: list):
+        self.target.set_groups(self.target_groups, values)
+
     def transfer(self):
-        self.target.set_groups(self.target_groups,
-                               self.source.get_groups(self.source_groups, self.count))
+        self.write(self.read())
+
+
+def exchange(links: Sequence[_Link]):
+    """Jacobi's exchange: every connected output read first, then every input set, so that no
+    output is read after an input of its own unit changed (with direct feedthrough, as the
+    box's grip force has from the hand position, the order would otherwise matter)."""
+    values = [link.read() for link in links]
+    for link, v in zip(links, values):
+        link.write(v)
 
 
 @dataclasses.dataclass
@@ -243,7 +262,12 @@ class CosimMaster:
         if not step_size > 0:
             raise ValueError("step_size must be positive")
         self.system = system
-        self.step_size = float(step_size)
+        # The clock is integer nanoseconds, as libcosim keeps it: t_k = (t_0 + k h) / 1e9 is the
+        # correctly rounded decimal time, with no drift and no k * 0.001 rounding.
+        self.step_ns = int(round(float(step_size) * NANOSECONDS))
+        if not math.isclose(self.step_ns, float(step_size) * NANOSECONDS, rel_tol=1e-9):
+            raise ValueError(f"step {step_size} s is not a whole number of nanoseconds")
+        self.step_size = self.step_ns / NANOSECONDS
         self.algorithm = algorithm
         self.inputs = inputs
         self.logging_on = logging_on
@@ -261,6 +285,7 @@ class CosimMaster:
             self.recorded_inputs[link.target.name] += self._link_input_names[id(link)]
         self.external_names: dict[str, list[str]] = {name: [] for name in self.units}
         self.t0 = system.start_time
+        self.t0_ns = int(round(system.start_time * NANOSECONDS))
         self.k = 0
         self.held_inputs: dict[tuple, object] = {}
         self._initialized = False
@@ -284,7 +309,7 @@ class CosimMaster:
 
     @property
     def time(self) -> float:
-        return self.t0 + self.k * self.step_size
+        return (self.t0_ns + self.k * self.step_ns) / NANOSECONDS
 
     # --- the run
     def _apply_inputs(self, t: float):
@@ -327,21 +352,21 @@ class CosimMaster:
                 self._call(unit, "enterInitializationMode", unit.fmu.enterInitializationMode)
         self._apply_inputs(start)
         for _ in range(len(self.units)):
-            for link in self.links:
-                link.transfer()
+            exchange(self.links)
         for unit in self.units.values():
             self._call(unit, "exitInitializationMode", unit.exit_initialization)
-        for link in self.links:
-            link.transfer()
+        exchange(self.links)
         self._initialized = True
 
     def step(self):
         """One communication step from t_k to t_{k+1}."""
-        t, h = self.time, self.step_size
+        t = self.time
+        # t_{k+1} - t_k in double (libcosim's to_double_duration), not h: t + h then lands
+        # exactly on the next communication point, which FMUs that check or sum time see
+        h = (self.t0_ns + (self.k + 1) * self.step_ns) / NANOSECONDS - t
         self._apply_inputs(t)
         if self.algorithm == "jacobi":
-            for link in self.links:
-                link.transfer()
+            exchange(self.links)
             for name in self.order:
                 unit = self.units[name]
                 self._call(unit, "doStep", unit.do_step, t, h)
@@ -362,7 +387,7 @@ class CosimMaster:
             raise ValueError("no stop time: the SSD has no DefaultExperiment stopTime")
         h = self.step_size
         steps = int(round((stop - self.t0) / h))
-        if not math.isclose(self.t0 + steps * h, stop, rel_tol=0, abs_tol=1e-9 * max(1, stop)):
+        if abs(self.t0_ns + steps * self.step_ns - stop * NANOSECONDS) > 1:
             raise ValueError(f"the run {self.t0}..{stop} s is not a whole number of {h} s steps")
         interval = h if output_interval is None else output_interval
         every = int(round(interval / h))
