@@ -74,12 +74,11 @@ class Unit:
         self.unzipdir = unzipdir or fmpy.extract(str(self.path))
         self.variables = {v.name: v for v in self.md.modelVariables}
         self.log: list[tuple[int, str]] = []
-        kwargs = dict(guid=self.md.guid if not self.fmi3 else self.md.instantiationToken,
-                      unzipDirectory=self.unzipdir,
+        # fmpy keeps FMI 3.0's instantiationToken as md.guid and takes it as guid= for both
+        kwargs = dict(guid=self.md.guid, unzipDirectory=self.unzipdir,
                       modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
         if self.fmi3:
             from fmpy.fmi3 import FMU3Slave
-            kwargs["instantiationToken"] = kwargs.pop("guid")
             self.fmu = FMU3Slave(**kwargs)
         else:
             from fmpy.fmi2 import FMU2Slave

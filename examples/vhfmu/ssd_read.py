@@ -131,3 +131,12 @@ def read_system(path, parameter_set: str | None = None) -> SystemStructure:
     return SystemStructure(system.get("name"), components, connections, start,
                            float(stop) if stop is not None else None,
                            _step_from_annotations(root), directory, tmp)
+
+
+def subsystem(system: SystemStructure, names) -> SystemStructure:
+    """The system with only the named components and the connections among them (e.g. the
+    body alone, for the uncoupled run that a coupled one is compared with)."""
+    keep = set(names)
+    return dataclasses.replace(
+        system, components=[c for c in system.components if c.name in keep],
+        connections=[c for c in system.connections if c[0] in keep and c[2] in keep])

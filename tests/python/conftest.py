@@ -99,3 +99,28 @@ def unzipdir3(fmu3_file, tmp_path_factory):
     directory = tmp_path_factory.mktemp("VirtualHuman_fmi3_fmu")
     fmpy.extract(str(fmu3_file), str(directory))
     return directory
+
+
+def _box_fmu(build_dir, name):
+    """The partner Box FMU: $VH_BOX_FMU_DIR/<name> if set (a Box built in another build tree),
+    else <build>/fmu/<name>, which the same CMake builds (target Box_fmu / Box_fmi3_fmu). None
+    while this checkout has no Box target at all (fmu/box/ absent): the co-simulation tests then
+    skip; with the target there, a missing file fails like any other build product."""
+    directory = os.environ.get("VH_BOX_FMU_DIR")
+    path = Path(directory) / name if directory else build_dir / "fmu" / name
+    if path.is_file():
+        return path
+    if not (REPO / "fmu" / "box").is_dir() and not directory:
+        return None
+    pytest.fail(f"{path} does not exist: cmake --build {build_dir} --target "
+                f"{'Box_fmi3_fmu' if 'fmi3' in name else 'Box_fmu'} (or set VH_BOX_FMU_DIR)")
+
+
+@pytest.fixture(scope="session")
+def box_fmu_file(build_dir):
+    return _box_fmu(build_dir, "Box.fmu")
+
+
+@pytest.fixture(scope="session")
+def box_fmu3_file(build_dir):
+    return _box_fmu(build_dir, "Box-fmi3.fmu")
