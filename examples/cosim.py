@@ -8,7 +8,8 @@
 For the lift system (a component `body`), the hand targets rise 0.20 m over 2 s (S6 `lift`,
 vhfmu.lift); --no-lift keeps them at the parameter set's values. --set COMPONENT.NAME=VALUE
 overrides a parameter (e.g. --set box.box.mass=0), --fmu COMPONENT=PATH runs another FMU for a
-component (e.g. body=build/fmu/VirtualHuman-fmi3.fmu).
+component (e.g. body=build/fmu/VirtualHuman-fmi3.fmu), --inputs CSV gives the unprovided inputs
+as a table instead.
 """
 from __future__ import annotations
 
@@ -61,13 +62,23 @@ def main(argv=None) -> int:
     parser.add_argument("--fmu", action="append", default=[], metavar="COMPONENT=PATH")
     parser.add_argument("--no-lift", action="store_true",
                         help="no time-varying hand targets for a `body` component")
+    parser.add_argument("--inputs", metavar="CSV",
+                        help="a table of inputs no unit provides: a `time` column and columns "
+                             "COMPONENT.VARIABLE, linearly interpolated (replaces the lift's)")
     args = parser.parse_args(argv)
 
     system = ssd_read.read_system(args.system)
     fmus = {c: v[""] for c, v in _pairs(args.fmu, "--fmu").items()}
     inputs = None
     names = [c.name for c in system.components]
-    if lift.BODY in names and not args.no_lift:
+    if args.inputs:
+        from vhfmu.csv_io import read_csv
+
+        columns = read_csv(args.inputs)
+        times = columns.pop("time")
+        inputs = cosim_master.table_inputs(
+            {tuple(name.split(".", 1)): (times, values) for name, values in columns.items()})
+    elif lift.BODY in names and not args.no_lift:
         import fmpy
         body = fmus.get(lift.BODY, system.component(lift.BODY).path)
         inputs = lift.lift_inputs(lift.initial_hand_targets(fmpy.read_model_description(str(body))))
