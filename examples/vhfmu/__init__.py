@@ -21,7 +21,11 @@ What lives here, so that no script repeats it, one module a job:
 - urdf_visuals: the URDF's visual shapes with their colours, its mass (`urdf_visuals`);
 - replay_data: the runs as the 3-D replay page shows them: link poses by forward kinematics of
   q, the sole corners, the drawn series (`ReplayModel`);
-- replay_page: the self-contained 3-D replay page, viewer and data inlined (`write_replay_page`).
+- replay_page: the self-contained 3-D replay page, viewer and data inlined (`write_replay_page`);
+- co-simulation (imported as modules: `from vhfmu import cosim_master`): ssd_write (an SSP 1.0
+  system from model descriptions), ssd_read (a system for the master), lift (S6: the body lifts
+  the partner box), cosim_master (the fixed-step Jacobi / Gauss-Seidel master over fmpy),
+  cosim_engines (the same SSP through libcosim and Ecos, and what fmpy's simulate_ssp does).
 
 Everything the scripts and tests use is re-exported here: `import vhfmu; vhfmu.simulate(...)`.
 
