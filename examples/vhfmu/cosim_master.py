@@ -29,6 +29,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+import shutil
 import time as _time
 from pathlib import Path
 from typing import Callable, Iterable, Mapping, Sequence
@@ -71,6 +72,7 @@ class Unit:
         self.path = Path(fmu_path)
         self.md = fmpy.read_model_description(str(self.path))
         self.fmi3 = self.md.fmiVersion.startswith("3")
+        self._extracted = unzipdir is None  # removed again by free()
         self.unzipdir = unzipdir or fmpy.extract(str(self.path))
         self.variables = {v.name: v for v in self.md.modelVariables}
         self.log: list[tuple[int, str]] = []
@@ -179,6 +181,9 @@ class Unit:
                 pass
             self.fmu.freeInstance()
             self._instantiated = False
+        if self._extracted:
+            shutil.rmtree(self.unzipdir, ignore_errors=True)
+            self._extracted = False
 
     def last_messages(self, count: int = 5) -> str:
         return "; ".join(m for _, m in self.log[-count:])
@@ -202,6 +207,7 @@ class _Link:
     source_groups: list
     target_groups: list
     count: int
+    input_names: list  # the target's inputs, in connection order
 
     def read(self) -> list:
         return self.source.get_groups(self.source_groups, self.count)
@@ -281,7 +287,7 @@ class CosimMaster:
                          for name in self.units}
         self.recorded_inputs = {name: [] for name in self.units}  # connected inputs
         for link in self.links:
-            self.recorded_inputs[link.target.name] += self._link_input_names[id(link)]
+            self.recorded_inputs[link.target.name] += link.input_names
         self.external_names: dict[str, list[str]] = {name: [] for name in self.units}
         self.t0 = system.start_time
         self.t0_ns = int(round(system.start_time * NANOSECONDS))
@@ -294,16 +300,14 @@ class CosimMaster:
         for se, sc, ee, ec in self.system.connections:
             grouped.setdefault((se, ee), []).append((sc, ec))
         links = []
-        self._link_input_names = {}
         for (se, ee), pairs in grouped.items():
             source, target = self.units[se], self.units[ee]
             for sc, ec in pairs:
                 if source.type_of(sc) != target.type_of(ec):
                     raise ValueError(f"connection {se}.{sc} -> {ee}.{ec}: types differ")
-            link = _Link(source, target, source.groups([p[0] for p in pairs]),
-                         target.groups([p[1] for p in pairs]), len(pairs))
-            self._link_input_names[id(link)] = [p[1] for p in pairs]
-            links.append(link)
+            links.append(_Link(source, target, source.groups([p[0] for p in pairs]),
+                               target.groups([p[1] for p in pairs]), len(pairs),
+                               [p[1] for p in pairs]))
         return links
 
     @property
