@@ -17,6 +17,7 @@ Python master (examples/vhfmu/cosim_master.py), libcosim and Ecos.
 8. fmpy's simulate_ssp fails on the SSP as the docstring of vhfmu.cosim_engines says.
 9. FMU states through the master: a restored system replays bit for bit. FMI 3.0 units give the
    FMI 2.0 units' numbers.
+10. make_lift_ssp.py and cosim.py from the command line, on an .ssp and on a directory.
 
 Tests that need the interaction ports skip, naming the missing variables, while an FMU lacks them;
 with both FMUs complete they run and must pass.
@@ -358,3 +359,25 @@ def test_fmi3_units_give_the_fmi2_numbers(ports, runs, lift_ssp, lift_targets, f
         assert len(ours) == 101 and len(columns) > 20
         differing = [n for n in columns if not np.array_equal(ours[n], theirs[n])]
         assert not differing, (unit, differing[:5])
+
+
+def test_command_line_runs_an_ssp_and_a_directory(lift_ssp, fmu_file, box_fmu_file, tmp_path):
+    """make_lift_ssp.py writes the system as a directory too; cosim.py runs either and writes
+    one CSV per unit and the summary as JSON."""
+    import json
+    import subprocess
+
+    directory = tmp_path / "lift"
+    subprocess.run([sys.executable, str(EXAMPLES / "ssp" / "make_lift_ssp.py"), "--body",
+                    str(fmu_file), "--box", str(box_fmu_file), "--out", str(directory)],
+                   check=True, capture_output=True, text=True)
+    assert (directory / "SystemStructure.ssd").is_file()
+    for system in (lift_ssp, directory):
+        out = tmp_path / f"out_{Path(system).name}"
+        done = subprocess.run([sys.executable, str(EXAMPLES / "cosim.py"), str(system),
+                               "--stop-time", "0.2", "--algorithm", "gauss-seidel",
+                               "--out", str(out)], check=True, capture_output=True, text=True)
+        summary = json.loads(done.stdout)
+        assert summary["t_end"] == pytest.approx(0.2)
+        assert sorted(p.name for p in out.iterdir()) == ["body.csv", "box.csv"]
+        assert len((out / "box.csv").read_text().splitlines()) == 1 + 21
