@@ -5,7 +5,8 @@
         --box build/fmu/Box.fmu --out build/ssp/lift.ssp
 
 The SSD (components `body` and `box`, every input, output and parameter as a connector with its
-unit, the 24 + 12 connections by matching names, the parameter set `lift`, DefaultExperiment and
+unit, the 24 + 12 connections by matching names, the parameter set `lift` (box.mass, the lift's
+grip, interaction.feedforward, the hand targets at the standing pose), DefaultExperiment and
 OMSimulator's vendor annotation) is generated from the FMUs' model descriptions and zipped with
 them (resources/VirtualHuman.fmu, resources/Box.fmu); the binary .ssp is not checked in. An
 --out without the .ssp suffix writes the same layout as a directory.
@@ -31,6 +32,9 @@ def main(argv=None) -> int:
                         help="box.mass in the parameter set (kg; 0: no box)")
     parser.add_argument("--no-feedforward", action="store_true",
                         help="interaction.feedforward = false in the parameter set")
+    parser.add_argument("--box-grip-defaults", action="store_true",
+                        help="leave the Box FMU's own grip stiffness and damping (the set has "
+                             "the lift's softer grip, vhfmu.lift.LIFT_GRIP, by default)")
     parser.add_argument("--stop-time", type=float, default=lift.STOP_TIME)
     parser.add_argument("--step", type=float, default=lift.STEP_SIZE,
                         help="the step written into the vendor annotations (s)")
@@ -43,7 +47,8 @@ def main(argv=None) -> int:
               "the SSP connects only the names both FMUs have", file=sys.stderr)
     out = lift.make_lift_ssp(args.body, args.box, args.out, box_mass=args.box_mass,
                              feedforward=not args.no_feedforward, stop_time=args.stop_time,
-                             step_size=args.step)
+                             step_size=args.step,
+                             box_parameters={} if args.box_grip_defaults else None)
     print(out)
     return 0
 

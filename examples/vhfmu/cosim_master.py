@@ -213,7 +213,13 @@ class _Link:
         return self.source.get_groups(self.source_groups, self.count)
 
     def write(self, values: list):
-        self.target.set_groups(self.target_groups, values)
+        try:
+            self.target.set_groups(self.target_groups, values)
+        except Exception as e:
+            pairs = ", ".join(f"{n} = {v!r}" for n, v in zip(self.input_names, values))
+            raise CosimError(f"{self.target.name} ({self.target.path.name}) refused its inputs "
+                             f"from {self.source.name}: {e}; values {pairs}; log: "
+                             f"{self.target.last_messages()}") from e
 
     def transfer(self):
         self.write(self.read())

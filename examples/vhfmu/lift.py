@@ -29,6 +29,16 @@ LIFT_DURATION = 2.0  # s
 STOP_TIME = 5.0      # s
 STEP_SIZE = 1e-3     # s
 BOX_MASS = 5.0       # kg
+# The grip in the lift's parameter set, softer than Box.fmu's defaults (5000 N/m, 50 N.s/m,
+# 50 N.m/rad, 1 N.m.s/rad). Why: with those, the closed loop (the body's controller samples the
+# held grip wrench every 10 ms control period and feeds it forward) oscillates in the wrists'
+# pitch once the box is up, and the oscillation grows whatever the communication step (0.5, 1
+# and 2 ms alike: it is the 10 ms sampling, not the coupling; a 2 ms control period holds it).
+# 5 N.m/rad holds at 1 ms but Jacobi diverges at 5 ms. These values (a rotational grip as stiff
+# as the hand's own orientation gain, hand.kp_rot = 2 N.m/rad) run stably at 1, 2, 5 and 10 ms
+# with either algorithm; the box hangs m g / (2 k) = 4.9 cm below the hands.
+LIFT_GRIP = {"grip.stiffness": 500.0, "grip.damping": 10.0, "grip.stiffness_rot": 2.0,
+             "grip.damping_rot": 0.2}
 HAND_TARGETS = tuple(f"target.{hand}.{axis}" for hand in ("lhand", "rhand") for axis in "xyz")
 
 # The body's interaction ports (DESIGN.md, "Interaction ports"), as the coupling needs them.
@@ -94,13 +104,17 @@ def body_parameters(body_md, feedforward: bool = True) -> dict:
 def build_lift_ssd(body_md, box_md, *, box_mass: float = BOX_MASS, feedforward: bool = True,
                    stop_time: float = STOP_TIME, step_size: float = STEP_SIZE,
                    box_parameters: dict | None = None):
-    """(SSD tree, components, connections) of the lift system from the two model descriptions."""
+    """(SSD tree, components, connections) of the lift system from the two model descriptions.
+    The box's parameter set: `box.mass` and `box_parameters` (default LIFT_GRIP; {} keeps the
+    Box FMU's own grip)."""
+    if box_parameters is None:
+        box_parameters = LIFT_GRIP
     body = ssd_write.ComponentSpec(BODY, BODY_SOURCE,
                                    ssd_write.connectors_from_model_description(body_md),
                                    body_parameters(body_md, feedforward))
     box = ssd_write.ComponentSpec(BOX, BOX_SOURCE,
                                   ssd_write.connectors_from_model_description(box_md),
-                                  {"box.mass": float(box_mass), **(box_parameters or {})})
+                                  {"box.mass": float(box_mass), **box_parameters})
     connections = (ssd_write.connections_by_name(body, box)
                    + ssd_write.connections_by_name(box, body))
     units = ssd_write.units_used([body, box], body_md, box_md)

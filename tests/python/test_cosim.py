@@ -158,7 +158,7 @@ def test_ssd_validates_against_the_ssp_schemas(lift_ssp, md, box_md):
     assert float(experiment.get("startTime")) == 0 and float(experiment.get("stopTime")) == 5
     # the parameter set as the master reads it
     system = ssd_read.read_system(lift_ssp)
-    assert system.component(lift.BOX).parameters == {"box.mass": lift.BOX_MASS}
+    assert system.component(lift.BOX).parameters == {"box.mass": lift.BOX_MASS, **lift.LIFT_GRIP}
     body = system.component(lift.BODY).parameters
     assert {k: body[k] for k in lift.HAND_TARGETS} == lift.initial_hand_targets(md)
     if lift.FEEDFORWARD in {v.name for v in md.modelVariables}:
