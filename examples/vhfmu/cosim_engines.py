@@ -149,7 +149,7 @@ def run_ecos(ssp: str | Path, *, step_size: float = 1e-3, stop_time: float | Non
         clock = _clock(system.start_time, step_size)
         record(clock(0))
         for k in range(steps):
-            t = clock(k)
+            t = simulation.get_time()  # Ecos's own (summed) clock: what its FMUs are told
             if inputs is not None:
                 for (component, variable), value in inputs(t).items():
                     v = variables[component][variable]
@@ -191,8 +191,9 @@ def connected_inputs_only(ssp: str | Path, out: str | Path) -> Path:
 
 def fmpy_simulate_ssp(ssp: str | Path, workdir: str | Path, *, step_size: float = 1e-3,
                       stop_time: float = 0.01):
-    """What fmpy 0.3's `fmpy.ssp.simulation.simulate_ssp` makes of the system:
-    (the exception it raises on the .ssp as it is, its result on `connected_inputs_only`).
+    """What fmpy 0.3's `fmpy.ssp.simulation.simulate_ssp` makes of the system: (its outcome on
+    the .ssp as it is, its outcome on `connected_inputs_only`), each the result or the
+    exception it raised.
 
     Why it cannot simulate this system (fmpy/ssp/simulation.py and ssd.py, 0.3.32):
     1. `get_connections` expects a connection at every input connector of every component: for
@@ -202,7 +203,8 @@ def fmpy_simulate_ssp(ssp: str | Path, workdir: str | Path, *, step_size: float 
     2. `instantiate_fmu` enters and exits initialization mode with no input set, and every
        connector starts at 0.0 until after the first doStep: the box takes its initial pose from
        its start values, not from the body's hands, and in the first step it sees the hands at
-       the origin (a grip force of kN, not the box's weight).
+       the origin: a grip force of about 1.5 kN, which the body refuses (fmi2SetReal: out of
+       its declared range of 1 kN), where the box weighs 24.5 N per hand.
     3. The SSD's parameter bindings are ignored: only the `parameter_set` argument is applied
        (names prefixed with the component), and a Boolean is set as `value != 0.0` of the
        string, so 'false' becomes true.
@@ -213,10 +215,11 @@ def fmpy_simulate_ssp(ssp: str | Path, workdir: str | Path, *, step_size: float 
     """
     from fmpy.ssp.simulation import simulate_ssp
 
-    try:
-        simulate_ssp(str(ssp), stop_time=stop_time, step_size=step_size)
-        error = None
-    except Exception as e:  # noqa: BLE001 - the failure is what this function reports
-        error = e
+    def attempt(path):
+        try:
+            return simulate_ssp(str(path), stop_time=stop_time, step_size=step_size)
+        except Exception as e:  # noqa: BLE001 - the failure is what this function reports
+            return e
+
     trimmed = connected_inputs_only(ssp, Path(workdir) / "connected_inputs_only.ssp")
-    return error, simulate_ssp(str(trimmed), stop_time=stop_time, step_size=step_size)
+    return attempt(ssp), attempt(trimmed)

@@ -251,6 +251,7 @@ class CosimResult:
 @dataclasses.dataclass
 class MasterState:
     step: int
+    time: float
     fmu_states: dict
     held_inputs: dict
 
@@ -265,7 +266,8 @@ class CosimMaster:
                  algorithm: str = "jacobi", inputs: InputFunction | None = None,
                  parameters: Mapping[str, Mapping[str, object]] | None = None,
                  fmus: Mapping[str, str | os.PathLike] | None = None,
-                 order: Sequence[str] | None = None, logging_on: bool = False):
+                 order: Sequence[str] | None = None, logging_on: bool = False,
+                 clock: str = "integer"):
         if not isinstance(system, SystemStructure):
             system = read_system(system)
         if algorithm not in ALGORITHMS:
@@ -279,6 +281,12 @@ class CosimMaster:
         if not math.isclose(self.step_ns, float(step_size) * NANOSECONDS, rel_tol=1e-9):
             raise ValueError(f"step {step_size} s is not a whole number of nanoseconds")
         self.step_size = self.step_ns / NANOSECONDS
+        # "summed": t_{k+1} = t_k + h in double, as Ecos keeps time; only to show that Ecos's
+        # differences from the master come from its clock (tests/python/test_cosim.py)
+        if clock not in ("integer", "summed"):
+            raise ValueError(f"clock {clock!r}: 'integer' or 'summed'")
+        self.clock = clock
+        self._summed_time = None
         self.algorithm = algorithm
         self.inputs = inputs
         self.logging_on = logging_on
@@ -318,6 +326,8 @@ class CosimMaster:
 
     @property
     def time(self) -> float:
+        if self.clock == "summed":
+            return self.t0 if self._summed_time is None else self._summed_time
         return (self.t0_ns + self.k * self.step_ns) / NANOSECONDS
 
     # --- the run
@@ -372,7 +382,10 @@ class CosimMaster:
         t = self.time
         # t_{k+1} - t_k in double (libcosim's to_double_duration), not h: t + h then lands
         # exactly on the next communication point, which FMUs that check or sum time see
-        h = (self.t0_ns + (self.k + 1) * self.step_ns) / NANOSECONDS - t
+        if self.clock == "summed":
+            h = self.step_size
+        else:
+            h = (self.t0_ns + (self.k + 1) * self.step_ns) / NANOSECONDS - t
         self._apply_inputs(t)
         if self.algorithm == "jacobi":
             exchange(self.links)
@@ -386,6 +399,8 @@ class CosimMaster:
                 unit = self.units[name]
                 self._call(unit, "doStep", unit.do_step, t, h)
         self.k += 1
+        if self.clock == "summed":
+            self._summed_time = t + h
 
     def run(self, stop_time: float | None = None, output_interval: float | None = None
             ) -> CosimResult:
@@ -443,7 +458,7 @@ class CosimMaster:
 
     # --- FMU states
     def save_state(self) -> MasterState:
-        return MasterState(self.k, {n: u.get_state() for n, u in self.units.items()},
+        return MasterState(self.k, self.time, {n: u.get_state() for n, u in self.units.items()},
                            dict(self.held_inputs))
 
     def restore_state(self, state: MasterState):
@@ -452,6 +467,7 @@ class CosimMaster:
         for n, u in self.units.items():
             u.set_state(state.fmu_states[n])
         self.k = state.step
+        self._summed_time = state.time if self.clock == "summed" else None
         self.held_inputs = dict(state.held_inputs)
 
     def free_state(self, state: MasterState):

@@ -12,8 +12,9 @@ Python master (examples/vhfmu/cosim_master.py), libcosim and Ecos.
 5. Body port work + box port work -> 0 as the step shrinks (1, 2, 5, 10 ms): the table is
    printed, the order of the coupling error measured.
 6. The box's own energy balance closes.
-7. libcosim and Ecos run lift.ssp 5 s at 1 ms; their body outputs equal the master's Jacobi
-   (libcosim bit for bit; Ecos to 1e-9 relative, see test_ecos_matches_the_master).
+7. libcosim and Ecos run lift.ssp 5 s at 1 ms; their outputs equal the master's Jacobi:
+   libcosim's bit for bit; Ecos's bit for bit with the master on Ecos's summed clock, within
+   1e-3 relative of it on the master's integer clock (test_ecos_matches_the_master says why).
 8. fmpy's simulate_ssp fails on the SSP as the docstring of vhfmu.cosim_engines says.
 9. FMU states through the master: a restored system replays bit for bit. FMI 3.0 units give the
    FMI 2.0 units' numbers.
@@ -294,30 +295,86 @@ def test_libcosim_matches_the_master(runs, libcosim_run):
         assert not differing, differing[:5]
 
 
-def test_ecos_matches_the_master(runs, ecos_run):
-    """Ecos is Jacobi too, but it sums its clock (t += h), so its communication points drift
-    from k h by rounding (5e-15 s at 5 s) and the box, which steps by end - start, takes steps
-    that differ in the last bits: the runs agree to rounding, not bit for bit. Tolerance: 1e-9
-    relative (to max(1, |value|)) on the body's outputs and the box's state. The box's
+@pytest.fixture(scope="module")
+def summed_clock_run(ports, lift_ssp, lift_targets):
+    """The master's Jacobi on Ecos's clock (t_{k+1} = t_k + h in double)."""
+    return cosim_master.CosimMaster(lift_ssp, step_size=1e-3, inputs=lift_targets,
+                                    clock="summed").run(DURATION, 0.01)
+
+
+ECOS_FEEDTHROUGH = lift.HAND_WRENCH + ("energy.spring", "energy.input_jump_work",
+                                       "energy.balance_error")
+
+
+def test_ecos_matches_the_master(runs, ecos_run, summed_clock_run):
+    """Ecos is Jacobi too, with two differences in how it calls the FMUs:
+    - it sums its clock (t += h) and tells its FMUs (and our input function) those times: the
+      master on the same summed clock (`clock="summed"`) removes that difference;
+    - after each step it sets the exchanged inputs at once and reads every output again, before
+      the next step's external inputs. A GetReal of the body between setting its inputs and
+      its doStep changes the body's trajectory (test_body_reading_outputs_changes_nothing
+      shows it on the body alone), so from the first control instant where it bites (2.01 s in
+      the lift) the runs part.
+    So: bit for bit with the summed-clock master over the lift's first 2 s; over 5 s within
+    1e-2 relative (to max(1, |value|); measured about 1e-3) of either master. The box's
     outputs that depend directly on its hand inputs (grip wrench, spring energy, input jump
-    work) are left out: Ecos reads them after it has already set the next step's inputs."""
-    feedthrough = lift.HAND_WRENCH + ("energy.spring", "energy.input_jump_work",
-                                      "energy.balance_error")
-    for unit, skip in ((lift.BODY, ()), (lift.BOX, feedthrough)):
-        ours, theirs = _aligned(runs("jacobi").data[unit], ecos_run[unit])
+    work) are left out of the box's comparison: Ecos reads them with the next step's inputs."""
+    for unit, skip in ((lift.BODY, ()), (lift.BOX, ECOS_FEEDTHROUGH)):
+        ours, theirs = _aligned(summed_clock_run.data[unit], ecos_run[unit])
         assert len(ours) == int(DURATION / 0.01) + 1
         columns = _float_columns(ours, theirs, skip)
-        worst = _worst(ours, theirs, columns)
-        print(f"\nEcos vs master (Jacobi, 1 ms), {unit}: largest relative difference {worst}")
-        assert worst[0] < 1e-9, worst
+        lift_phase = ours["time"] <= lift.LIFT_DURATION
+        differing = [n for n in columns
+                     if not np.array_equal(ours[n][lift_phase], theirs[n][lift_phase])]
+        assert not differing, (unit, differing[:5])
+        integer, _ = _aligned(runs("jacobi").data[unit], ecos_run[unit])
+        for clock, master in (("summed", ours), ("integer", integer)):
+            worst = _worst(master, theirs, columns)
+            print(f"\nEcos vs master (Jacobi, 1 ms, {clock} clock), {unit}: largest relative "
+                  f"difference over {DURATION} s {worst[0]:.2e} ({worst[1]})")
+            assert worst[0] < 1e-2, (clock, worst)
+
+
+@pytest.mark.xfail(reason="VirtualHuman.fmu: a GetReal between setting the inputs and doStep "
+                          "changes the step's result (reported to the body's engineer)",
+                   strict=False)
+def test_body_reading_outputs_changes_nothing(ports, fmu_file):
+    """fmi2GetReal is an observation: reading every output after setting an input and before
+    doStep must leave the trajectory as it is. Two bodies get the same inputs (a grip force that
+    grows step by step); one has its outputs read in between."""
+    def run(read_between):
+        unit = cosim_master.Unit("body", fmu_file)
+        try:
+            unit.instantiate()
+            unit.fmu.setupExperiment(None, 0.0, None)
+            unit.set({lift.FEEDFORWARD: True})
+            unit.fmu.enterInitializationMode()
+            unit.fmu.exitInitializationMode()
+            for k in range(30):
+                unit.output_values()
+                unit.set({"interaction.lhand.force.z": -20.0 - 0.1 * k})
+                if read_between:
+                    unit.output_values()
+                unit.do_step(k / 1000, (k + 1) / 1000 - k / 1000)
+            return unit.output_values()
+        finally:
+            unit.free()
+
+    assert run(False) == run(True)
 
 
 def test_fmpy_simulate_ssp_cannot_run_the_lift(ports, lift_ssp, tmp_path):
-    error, result = cosim_engines.fmpy_simulate_ssp(lift_ssp, tmp_path, stop_time=0.005)
-    assert isinstance(error, UnboundLocalError), error  # unconnected input connectors
-    # with only connected inputs it runs, but the box starts away from the hands
-    first = abs(result["box.interaction.lhand.force.z"][0])
-    assert first > 20 * lift.BOX_MASS * 9.81 / 2, first
+    from fmpy.fmi1 import FMICallException
+
+    full, trimmed = cosim_engines.fmpy_simulate_ssp(lift_ssp, tmp_path, stop_time=0.005)
+    assert isinstance(full, UnboundLocalError), full  # the unconnected input connectors
+    # with only connected inputs it runs into the uninitialized coupling: the box starts from
+    # its start values and sees the hands at the origin, and the body refuses the grip force
+    if isinstance(trimmed, Exception):
+        assert isinstance(trimmed, FMICallException) and "SetReal" in str(trimmed), trimmed
+    else:
+        first = abs(trimmed["box.interaction.lhand.force.x"][0])
+        assert first > 20 * lift.BOX_MASS * 9.81 / 2, first
 
 
 # --------------------------------------------------------------------------------------------
