@@ -15,8 +15,10 @@ How each engine runs lift.ssp (the APIs as the installed packages have them):
 - Ecos: `EcosSimulation(step_size=SECONDS, ssp_path=path)`, then `init(parameter_set="lift")`:
   Ecos applies a parameter set only when named. Its fixed-step algorithm is Jacobi too, it
   steps the units in parallel threads, and it sums its clock (t += h), so its communication
-  points drift from k h by rounding. Inputs go through `set_real("body::target.lhand.z", v)`
-  before each `step()`, outputs come from `get_real("box::box.z")`.
+  points drift from k h by rounding; the input function is evaluated at its `get_time()`.
+  After each step it exchanges at once (sets the next inputs) and reads every output again.
+  Inputs go through `set_real("body::target.lhand.z", v)` before each `step()`, outputs come
+  from `get_real("box::box.z")`.
 - fmpy's `fmpy.ssp.simulation.simulate_ssp` cannot run this system; `fmpy_simulate_ssp` shows
   it and says why (examples/README.md says the same).
 """
