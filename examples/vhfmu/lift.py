@@ -34,7 +34,8 @@ BOX_MASS = 5.0       # kg
 # held grip wrench every 10 ms control period and feeds it forward) oscillates in the wrists'
 # pitch once the box is up, and the oscillation grows whatever the communication step (0.5, 1
 # and 2 ms alike: it is the 10 ms sampling, not the coupling; a 2 ms control period holds it).
-# 5 N.m/rad holds at 1 ms but Jacobi diverges at 5 ms. These values (a rotational grip as stiff
+# A rotational grip of 5 N.m/rad holds at 1 ms, but Jacobi diverges at 2 ms (at 5 ms with
+# 1000 N/m, 20 N.s/m, 5 N.m/rad, 0.5 N.m.s/rad). These values (a rotational grip as stiff
 # as the hand's own orientation gain, hand.kp_rot = 2 N.m/rad) run stably at 1, 2, 5 and 10 ms
 # with either algorithm; the box hangs m g / (2 k) = 4.9 cm below the hands.
 LIFT_GRIP = {"grip.stiffness": 500.0, "grip.damping": 10.0, "grip.stiffness_rot": 2.0,

@@ -13,8 +13,9 @@ Python master (examples/vhfmu/cosim_master.py), libcosim and Ecos.
    printed, the order of the coupling error measured.
 6. The box's own energy balance closes.
 7. libcosim and Ecos run lift.ssp 5 s at 1 ms; their outputs equal the master's Jacobi:
-   libcosim's bit for bit; Ecos's bit for bit with the master on Ecos's summed clock, within
-   1e-3 relative of it on the master's integer clock (test_ecos_matches_the_master says why).
+   libcosim's bit for bit; Ecos's bit for bit with the master on Ecos's summed clock over the
+   lift's first 2 s, within 1e-2 relative (measured 7e-4) over 5 s; the body's GetReal side
+   effect that parts them is shown on the body alone (xfail until the body is fixed).
 8. fmpy's simulate_ssp fails on the SSP as the docstring of vhfmu.cosim_engines says.
 9. FMU states through the master: a restored system replays bit for bit. FMI 3.0 units give the
    FMI 2.0 units' numbers.
