@@ -261,7 +261,6 @@ def test_box_energy_balance_closes(ports, runs):
 
 @pytest.fixture(scope="module")
 def libcosim_run(ports, lift_ssp, lift_targets):
-    pytest.importorskip("libcosimpy")
     return cosim_engines.run_libcosim(lift_ssp, step_size=1e-3, stop_time=DURATION,
                                       inputs=lift_targets, output_interval=0.01)
 
