@@ -1,2 +1,3 @@
 vh_model_executable(vh_model_summary model_summary.cpp)
 vh_model_executable(vh_run_scenario run_scenario_cli.cpp)
+add_subdirectory(ssp)
