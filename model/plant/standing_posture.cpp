@@ -4,7 +4,8 @@
 
 namespace vh {
 
-Eigen::VectorXd standingPosture(const Model& model) {
+Eigen::VectorXd standingPosture(const Model& model, StartPose pose) {
+  const bool holding = pose == StartPose::kHolding;
   Eigen::VectorXd angles = Eigen::VectorXd::Zero(model.nActuated());
   const double knee = 0.1;
   for (int i = 1; i < model.nbodies; ++i) {
@@ -20,7 +21,8 @@ Eigen::VectorXd standingPosture(const Model& model) {
     if (is("knee_flex")) angle = knee;
     if (is("ankle_flex")) angle = 0.9 * knee;
     if (is("hip_flex")) angle = 0.1 * knee;
-    if (is("elbow_flex")) angle = 0.15;
+    if (is("elbow_flex")) angle = holding ? 1.1 : 0.15;
+    if (is("shoulder_flex") && holding) angle = 0.2;
     angles[model.idxV(i) - Model::kRootNv] = angle;
   }
   return angles;

@@ -7,17 +7,17 @@
 namespace vh {
 namespace {
 
-Eigen::VectorXd initialStandingState(PlantSimulator& simulator) {
+Eigen::VectorXd initialStandingState(PlantSimulator& simulator, StartPose pose) {
   const Plant& plant = simulator.plant();
-  return standingState(plant, simulator.data(), standingPosture(plant.model));
+  return standingState(plant, simulator.data(), standingPosture(plant.model, pose));
 }
 
 }  // namespace
 
 ClosedLoop::ClosedLoop(const Plant& plant, const ControllerParameters& control,
-                       const PlantSimulatorOptions& integration)
+                       const PlantSimulatorOptions& integration, StartPose pose)
     : simulator_(plant, integration),
-      initial_state_(initialStandingState(simulator_)),
+      initial_state_(initialStandingState(simulator_, pose)),
       controller_(plant, control, initial_state_),
       control_data_(controller_),
       output_(plant.model.nActuated()),

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "control/controller.hpp"
+#include "plant/standing_posture.hpp"
 #include "serialization/snapshot_archive.hpp"
 #include "simulation/plant_simulator.hpp"
 
@@ -13,7 +14,7 @@ class ClosedLoop {
  public:
   // Starts at rest in static equilibrium in the standing posture, targets at the initial pose.
   ClosedLoop(const Plant& plant, const ControllerParameters& control,
-             const PlantSimulatorOptions& integration);
+             const PlantSimulatorOptions& integration, StartPose pose = StartPose::kArmsDown);
 
   // Back to t = 0 in the initial state (CVODE re-initialised, warm starts cleared).
   void reset();

@@ -30,7 +30,7 @@ PlantSimulatorOptions integrationOptions(const CoSimulationSettings& settings) {
 CoSimulation::CoSimulation(const CoSimulationSettings& settings)
     : settings_(settings),
       plant_(loadUrdfModel(settings.urdf_path), settings.plant),
-      loop_(plant_, settings.control, integrationOptions(settings)),
+      loop_(plant_, settings.control, integrationOptions(settings), settings.start_pose),
       kinematics_(plant_.model),
       parameters_(settings.control) {
   const Model& model = plant_.model;

@@ -14,6 +14,7 @@ namespace vh {
 // Fixed when the simulation is built.
 struct CoSimulationSettings {
   std::string urdf_path;
+  StartPose start_pose = StartPose::kArmsDown;  // where the arms are at t = 0
   PlantParameters plant;
   ControllerParameters control;  // the starting values; the tunable ones change later
   double rtol = plantIntegratorDefaults().rtol;  // CVODE, relative

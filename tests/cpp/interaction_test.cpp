@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "plant/standing_posture.hpp"
 #include "simulation/cosimulation.hpp"
 
 namespace vh::test {
@@ -283,6 +284,37 @@ TEST(Interaction, RestoredStateReplaysAChangedWrenchBitForBit) {
     ASSERT_EQ(a.outputs().q, b.outputs().q) << "at step " << k;
     ASSERT_EQ(a.outputs().port_work, b.outputs().port_work);
   }
+}
+
+}  // namespace
+}  // namespace vh::test
+
+namespace vh::test {
+namespace {
+
+// The holding start pose: the hands in front of the pelvis, the body at rest in static
+// equilibrium at t = 0 (no start transient), and it stands still there.
+TEST(StartPose, HoldingStandsStillWithTheHandsInFrontOfThePelvis) {
+  CoSimulationSettings settings = defaultSettings();
+  settings.start_pose = StartPose::kHolding;
+  CoSimulation sim(settings);
+  const CoSimulationOutputs start = sim.outputs();
+  const Eigen::Vector3d pelvis = start.pelvis_motion.position;
+  for (const Eigen::Vector3d& hand : {start.lhand, start.rhand}) {
+    EXPECT_GT(hand.x() - pelvis.x(), 0.3);
+    EXPECT_LT(std::abs(hand.z() - pelvis.z()), 0.2);
+  }
+  EXPECT_NEAR(start.lhand.y(), -start.rhand.y(), 1e-9);
+  ASSERT_TRUE(sim.advanceTo(2.0).ok);
+  const CoSimulationOutputs& later = sim.outputs();
+  std::printf(
+      "holding pose: hands at (%.3f, +-%.3f, %.3f) m, pelvis at (%.3f, 0, %.3f) m; CoM "
+      "moved %.2e m in 2 s\n",
+      start.lhand.x(), start.lhand.y(), start.lhand.z(), pelvis.x(), pelvis.z(),
+      (later.com - start.com).norm());
+  EXPECT_LT((later.com - start.com).norm(), 1e-3);
+  EXPECT_LT((later.lhand - start.lhand).norm(), 2e-3);
+  EXPECT_FALSE(later.fallen);
 }
 
 }  // namespace
