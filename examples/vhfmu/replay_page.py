@@ -22,7 +22,11 @@ LEGEND = ("Drag: orbit, wheel: zoom, right drag: pan. Dots: the hand targets (so
           "targets as the constraint shrank them (pale). Black dot: the CoM; the sphere around "
           "its target: the admissible domain, orange while the constraint is active. Green "
           "arrows: the contact forces at the sole corners, {scale:g} m per body weight "
-          "({weight:.0f} N).")
+          "({weight:.0f} N). Magenta arrows: the interaction forces at the hands and the pelvis, "
+          "{interaction_scale:g} m per body weight (none below {threshold:g} N). Triads (x red, "
+          "y green, z blue): the hands' orientation targets at the targets (long) and the "
+          "hands' orientations (short). Tan box: a partner box, lines from the hands to its "
+          "nearest points.")
 
 
 class ViewerBundleError(RuntimeError):
@@ -68,16 +72,37 @@ def render_page(title: str, model: Mapping, runs: Sequence, camera: Mapping, vie
     return re.sub(r"@(TITLE|LEGEND|DATA|VIEWER)@", lambda m: fields[m.group(1)], template)
 
 
-def write_replay_page(path: str | os.PathLike, urdf: bytes, runs: Sequence, title: str) -> int:
+def partners_by_run(partners: Sequence, runs: int) -> list:
+    """The partners grouped by the run they belong to (a partner's "run", default 0): a
+    co-simulation master pairs each body run with its own partners' series."""
+    grouped = [[] for _ in range(runs)]
+    for k, partner in enumerate(partners):
+        run = partner.get("run", 0)
+        if not (isinstance(run, int) and 0 <= run < runs):
+            raise ValueError(f"partner {k}: run {run!r}, not one of the {runs} run(s)")
+        grouped[run].append(partner)
+    return grouped
+
+
+def write_replay_page(path: str | os.PathLike, urdf: bytes, runs: Sequence, title: str,
+                      partners: Sequence = ()) -> int:
     """Writes the page replaying `runs`, a sequence of (label, columns, source): columns maps a
     column name to its samples (time, q[1]..q[46] required, see ReplayModel.page_run), source
-    names it in errors. Returns the page's size in bytes. Raises MissingColumnError,
-    ViewerBundleError, ValueError."""
+    names it in errors. `partners`: FMUs co-simulated with the body, drawn with it; each a
+    dict {"kind": "box", "series": columns (box.{x,y,z}, box.rotation.{x,y,z}; with a time
+    column, each of the run's instants takes the box's last sample at or before it, else one
+    sample per instant), "size": (sx, sy, sz) m (optional: else the series' box.size.*, else
+    0.4 x 0.3 x 0.3), "run": index of the run it goes with (optional, 0)}. Returns the page's
+    size in bytes. Raises MissingColumnError, ViewerBundleError, ValueError."""
     viewer = viewer_bundle()  # first: no work for a page that cannot be written
     model = ReplayModel(urdf)
-    page_runs = [model.page_run(label, columns, source) for label, columns, source in runs]
+    grouped = partners_by_run(partners, len(runs))
+    page_runs = [model.page_run(label, columns, source, run_partners)
+                 for (label, columns, source), run_partners in zip(runs, grouped)]
     page_model = model.page_model()
-    legend = LEGEND.format(scale=page_model["forceScale"], weight=page_model["bodyWeight"])
+    legend = LEGEND.format(scale=page_model["forceScale"], weight=page_model["bodyWeight"],
+                           interaction_scale=page_model["interactionForceScale"],
+                           threshold=page_model["interactionForceThreshold"])
     text = render_page(title, page_model, page_runs, model.camera(runs[0][1]), viewer, legend)
     path = Path(path)
     path.write_text(text, encoding="utf-8")

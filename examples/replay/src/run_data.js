@@ -1,6 +1,8 @@
 // The run data as the page writer encodes it: every series a little-endian float32 array in
 // base64 (time [n], poses [n x links x 7: position, quaternion x y z w], corners [n x corners x 3],
-// the series [n] or [n x 3] or [n x corners]).
+// frames [n x frames x 7] (the interaction ports' frames, posed as the links), the series [n] or
+// [n x 3] or [n x 4] or [n x corners]; each partner (a box): its size, poses [n x 7] and grips
+// [n x 2 x 3], the points of the box nearest to the left and right hand).
 
 export function decodeFloat32(text) {
   const bytes = Uint8Array.from(atob(text), (c) => c.charCodeAt(0));
@@ -30,7 +32,18 @@ export function decodeRun(run, model) {
     time,
     poses: checkLength('poses', decodeFloat32(run.poses), n * model.links.length * 7),
     corners: checkLength('corners', decodeFloat32(run.corners), n * model.corners * 3),
+    frames: checkLength('frames', decodeFloat32(run.frames), n * model.frames.length * 7),
     series,
+    partners: run.partners.map((p, k) => decodePartner(p, n, k)),
+  };
+}
+
+function decodePartner(partner, n, k) {
+  return {
+    kind: partner.kind,
+    size: partner.size,
+    poses: checkLength(`partner ${k} poses`, decodeFloat32(partner.poses), n * 7),
+    grips: checkLength(`partner ${k} grips`, decodeFloat32(partner.grips), n * 6),
   };
 }
 

@@ -1,7 +1,8 @@
 // The replay page's viewer: reads the run data the page writer (examples/vhfmu/replay_page.py)
 // put into <script id="run-data" type="application/json">, builds one three.js scene per run
 // (the body from the URDF's visual shapes, the ground and its grid, the hand targets, the CoM
-// and its admissible sphere, the sole corners' contact forces) and replays the runs side by
+// and its admissible sphere, the sole corners' contact forces, and what interaction.js draws:
+// interaction forces, hand orientation triads, a partner box) and replays the runs side by
 // side or one at a time, on one canvas, with one camera that the mouse orbits, zooms and pans.
 //
 // World frame as the FMU's: x forward, y left, z up (the camera's up is +z).
@@ -13,6 +14,9 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
+import {
+  HandTriads, InteractionArrows, Partners, interactionReadout, overlay,
+} from './interaction.js';
 import { decodeRun, sampleIndex } from './run_data.js';
 
 const BACKGROUND = 0xf4f5f7;
@@ -84,19 +88,8 @@ function marker(radius, colour, opacity = 1) {
     new MeshBasicMaterial({ color: colour, transparent: opacity < 1, opacity }));
 }
 
-// Drawn over the body, which would hide it (the CoM and its sphere are inside the trunk, the
-// contact forces start at the soles): no depth test, after everything else.
-function overlay(object) {
-  object.traverse((o) => {
-    if (o.material) {
-      o.material.depthTest = false;
-      o.material.depthWrite = false;
-      o.material.transparent = true;
-    }
-    o.renderOrder = 10;
-  });
-  return object;
-}
+// The CoM and its sphere (inside the trunk) and the contact forces (from the soles) are drawn
+// as overlays (interaction.js): over the body, which would hide them.
 
 // One run's scene and what moves in it.
 class RunView {
@@ -143,6 +136,15 @@ class RunView {
     }
     this.scene.add(this.forces);
     this.metresPerNewton = model.forceScale / model.bodyWeight;
+
+    this.model = model;
+    this.interactionArrows = new InteractionArrows(model);
+    this.handTriads = new HandTriads(model);
+    this.partnerViews = new Partners(model, run);
+    this.interaction = this.interactionArrows.group;
+    this.orientations = this.handTriads.group;
+    this.partners = this.partnerViews.group;
+    this.scene.add(this.interaction, this.orientations, this.partners);
   }
 
   // Puts everything where it is at sample i.
@@ -183,6 +185,9 @@ class RunView {
         arrow.setLength(length, Math.min(0.04, 0.4 * length), Math.min(0.025, 0.25 * length));
       }
     }
+    this.interactionArrows.show(run, i);
+    this.handTriads.show(run, i);
+    this.partnerViews.show(run, i);
   }
 }
 
@@ -199,8 +204,9 @@ function formatNumber(x, digits) {
   return Number.isFinite(x) ? x.toFixed(digits) : 'n/a';
 }
 
-// The readout of one run at sample i (t, constraint.alpha, the hand forces, the states).
-function readoutText(run, i) {
+// The readout of one run at sample i (t, constraint.alpha, the hand forces, the interaction
+// forces, the states).
+function readoutText(run, i, model) {
   const s = run.series;
   const t = run.time[i];
   const ended = i === run.n - 1 && run.end < run.timelineEnd - 1e-6 ? ' (run ended)' : '';
@@ -209,8 +215,24 @@ function readoutText(run, i) {
     (s.active && s.active[i] > 0.5 ? ' (active)' : ''));
   const force = (name) => (s[name] ? `${formatNumber(s[name][i], 1)} N` : 'n/a');
   lines.push(`hand force |F|: left ${force('lhandForce')}, right ${force('rhandForce')}`);
+  const interaction = interactionReadout(run, i, model.frames, formatNumber);
+  if (interaction) lines.push(interaction);
   if (s.fallen && s.fallen[i] > 0.5) lines.push('fallen');
   return lines;
+}
+
+// The check boxes of what no run carries (older CSVs: no interaction columns; no partner)
+// are left out.
+function hideUnusedToggles(model, runs) {
+  const any = (has) => runs.some(has);
+  const used = {
+    'show-interaction': any((r) => model.frames.some((f) => r.series[`${f}Interaction`])),
+    'show-orientations': any((r) => r.series.lhandTargetOrientation || r.series.rhandTargetOrientation),
+    'show-partners': any((r) => r.partners.length > 0),
+  };
+  for (const [id, shown] of Object.entries(used)) {
+    document.getElementById(id).parentElement.hidden = !shown;
+  }
 }
 
 function main() {
@@ -263,13 +285,16 @@ function main() {
     ui.layout.appendChild(option);
   });
   for (const [id, key] of [['show-ground', 'ground'], ['show-targets', 'targets'],
-    ['show-com', 'comGroup'], ['show-forces', 'forces']]) {
+    ['show-com', 'comGroup'], ['show-forces', 'forces'], ['show-interaction', 'interaction'],
+    ['show-orientations', 'orientations'], ['show-partners', 'partners']]) {
     const box = document.getElementById(id);
     box.addEventListener('change', () => {
       views.forEach((v) => { v[key].visible = box.checked; });
       redraw();
     });
   }
+
+  hideUnusedToggles(data.model, runs);
 
   let time = timelineStart;
   let playing = false;
@@ -305,7 +330,8 @@ function main() {
       renderer.render(view.scene, camera);
       const panel = labels[k];
       panel.style.left = `${slot * w + 8}px`;
-      panel.replaceChildren(...[view.run.label, ...readoutText(view.run, i)].map((text, n) => {
+      const lines = readoutText(view.run, i, data.model);
+      panel.replaceChildren(...[view.run.label, ...lines].map((text, n) => {
         const line = document.createElement('div');
         line.textContent = text;
         if (n === 0) line.className = 'run-label';
