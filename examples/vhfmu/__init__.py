@@ -21,6 +21,8 @@ What lives here, so that no script repeats it, one module a job:
 - urdf_visuals: the URDF's visual shapes with their colours, its mass (`urdf_visuals`);
 - replay_data: the runs as the 3-D replay page shows them: link poses by forward kinematics of
   q, the sole corners, the drawn series (`ReplayModel`);
+- replay_interaction: what the page draws of a partner: interaction forces, orientation targets,
+  a partner box (`box_partner`, `rotation_vector_matrix`);
 - replay_page: the self-contained 3-D replay page, viewer and data inlined (`write_replay_page`);
 - push: a push at the pelvis through the interaction port (S7), and the largest push the body
   survives in a direction (`largest_survived_push`).
@@ -44,6 +46,7 @@ from .push import (DEFAULT_PUSH_DURATION, DEFAULT_PUSH_FORCE, DEFAULT_PUSH_START
 from .kinematics import UrdfJoint, UrdfKinematics, UrdfShape, quaternion_matrix
 from .metrics import METRIC_KEYS, run_metrics
 from .replay_data import MissingColumnError, ReplayModel, find_column
+from .replay_interaction import BOX_DEFAULT_SIZE, box_partner, rotation_vector_matrix
 from .replay_page import ViewerBundleError, write_replay_page
 from .urdf_visuals import UrdfVisual, matrix_quaternion, urdf_mass, urdf_visuals
 from .parameters import _bound  # noqa: F401 - a variable's declared min/max; the tests read it
@@ -67,6 +70,7 @@ __all__ = [
     "SWEEP_KEYS", "TARGET_NAMES", "VIEW_LABELS", "VIEWS", "FmuRunError", "FmuSession",
     "InitialPose", "LogMessage", "MissingColumnError", "ReplayModel", "RunResult", "UrdfJoint",
     "UrdfKinematics", "UrdfShape", "UrdfVisual", "ViewerBundleError", "find_column",
+    "BOX_DEFAULT_SIZE", "box_partner", "rotation_vector_matrix",
     "matrix_quaternion", "urdf_mass", "urdf_visuals", "write_replay_page",
     "cached_session", "describe_parameters", "draw_collision_shapes", "draw_stick_figure",
     "fmu_path", "input_signals", "model_description", "open_fmu", "package_zip",
