@@ -2,7 +2,8 @@
 run_scenario.py writes for S1 (front, 10 s, with and without the constraint) opens from file://
 without a request leaving the machine or a console error, shows the standing body where the
 forward kinematics puts it, shows the unconstrained run's body on the ground at the run's end,
-and stays under 5 MB."""
+and stays under 5 MB. A page of a pushed body carrying a box draws the box and the interaction
+arrows where the projection puts them, in their colours, offline and without an error."""
 from __future__ import annotations
 
 import re
@@ -13,7 +14,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from replay_browser import OfflineBrowser, bounding_box, drawn_mask, next_frames, screenshot
+from replay_browser import (BACKGROUND_TOLERANCE, OfflineBrowser, bounding_box, drawn_mask,
+                            next_frames, screenshot)
+from replay_interaction_data import BOX_SIZE, box_series, interaction_run
 
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "examples"))
@@ -21,7 +24,8 @@ import vhfmu  # noqa: E402
 
 DURATION = 10.0
 MAX_PAGE_BYTES = 5_000_000
-OVERLAYS = ("#show-ground", "#show-targets", "#show-com", "#show-forces")
+OVERLAYS = ("#show-ground", "#show-targets", "#show-com", "#show-forces", "#show-interaction",
+            "#show-orientations", "#show-partners")
 EDGE_PX = 4  # antialiasing and the round-off of a projected extreme point, in pixels
 
 
@@ -85,7 +89,8 @@ def body_pixels(page):
     checkboxes), so that only the bodies are drawn: (mask of drawn pixels, its origin in
     viewport coordinates (x, y))."""
     for box in OVERLAYS:
-        page.uncheck(box)
+        if page.is_visible(box):  # a toggle of what no run has is hidden
+            page.uncheck(box)
     next_frames(page)
     pixels, (x0, y0) = screenshot(page, "#viewport")
     mask = drawn_mask(pixels)
@@ -120,6 +125,9 @@ def test_page_opens_offline_without_errors(browser, page, s1_run):
     assert browser.blocked == []
     assert browser.errors == []
     assert page.locator("canvas").count() == 1
+    # S1 records the interaction inputs (0) and the orientation targets, not a partner.
+    assert page.is_visible("#show-interaction") and page.is_visible("#show-orientations")
+    assert not page.is_visible("#show-partners")
     for k, columns in s1_run[1].items():
         assert page.inner_text(f"#readout-{k}").splitlines()[0] == (
             "with constraint", "without constraint")[k]
@@ -258,3 +266,117 @@ def test_play_runs_at_the_chosen_speed_and_pause_stops(page):
     # that time rounded to its 10 ms step).
     shown = float(re.fullmatch(r"t = (\S+) s", page.inner_text("#readout-0").splitlines()[1])[1])
     assert played - 0.01 - 1e-9 <= shown <= played + 1e-9
+
+
+PUSH_TIME = 0.3  # s: within the pelvis push
+MAGENTA_MARGIN = 60  # red and blue above green by this much: the interaction arrows' magenta
+
+
+@pytest.fixture(scope="module")
+def carrying(fmu_file, tmp_path_factory):
+    """The page of a pushed body carrying a (synthesized) box: (page file, body run, box)."""
+    run = interaction_run(fmu_file)
+    box = box_series(run)
+    path = tmp_path_factory.mktemp("replay_box") / "carrying.html"
+    vhfmu.write_replay_page(path, vhfmu.urdf_source(fmu_file), [("carrying", run, "body")],
+                            "pushed, carrying a box", [{"kind": "box", "series": box}])
+    return path, run, box
+
+
+@pytest.fixture()
+def carrying_page(browser, carrying):
+    page, _ = browser.open(carrying[0])
+    page.evaluate("""t => {
+        const slider = document.getElementById('time');
+        slider.value = String(t);
+        slider.dispatchEvent(new Event('input'));
+    }""", PUSH_TIME)
+    next_frames(page)
+    yield page
+    page.close()
+
+
+def pixels_with(page, shown):
+    """The viewport's pixels with only the body and the overlays `shown` drawn."""
+    for box in OVERLAYS:
+        page.set_checked(box, box in shown)
+    next_frames(page)
+    return screenshot(page, "#viewport")
+
+
+def changed(with_it, without_it):
+    return np.abs(with_it.astype(int) - without_it.astype(int)).max(axis=2) > BACKGROUND_TOLERANCE
+
+
+def in_pixels(page, points, origin):
+    """The points' projections in the screenshot's pixel coordinates (run 0, full width)."""
+    viewport = page.locator("#viewport").bounding_box()
+    return projected(page, points, 0) - (np.asarray(origin) - [viewport["x"], viewport["y"]])
+
+
+def inside(mask, points, margin):
+    """The fraction of the mask's pixels within the points' bounding box, widened by margin."""
+    rows, cols = np.nonzero(mask)
+    (l, t), (r, b) = points.min(axis=0) - margin, points.max(axis=0) + margin
+    return np.mean((cols >= l) & (cols <= r) & (rows >= t) & (rows <= b))
+
+
+def test_carrying_page_opens_offline_and_reads_out_the_push(browser, carrying_page):
+    assert browser.errors == [] and browser.blocked == []
+    for toggle in ("#show-interaction", "#show-orientations", "#show-partners"):
+        assert carrying_page.is_visible(toggle)
+    lines = carrying_page.inner_text("#readout-0").splitlines()
+    assert lines[1] == f"t = {PUSH_TIME:.2f} s"
+    assert lines[-1].startswith("interaction |F|: left 12.4 N, right 12.2 N, pelvis 150.0 N")
+
+
+def test_the_box_is_drawn_where_it_is(browser, carrying_page, carrying):
+    """Switching the box on changes the picture inside the projection of its corners (and its
+    grips, to the hands), over most of it, in its tan."""
+    _, run, box = carrying
+    i = int(np.argmin(np.abs(run["time"] - PUSH_TIME)))
+    on, origin = pixels_with(carrying_page, {"#show-partners"})
+    off, _ = pixels_with(carrying_page, set())
+    mask = changed(on, off)
+    R = vhfmu.rotation_vector_matrix([box[f"box.rotation.{a}"][i] for a in "xyz"])
+    centre = np.array([box[f"box.{a}"][i] for a in "xyz"])
+    corners = np.array([centre + R @ (0.5 * np.array(BOX_SIZE) * s)
+                        for s in np.array(np.meshgrid(*[[-1, 1]] * 3)).T.reshape(-1, 3)])
+    hands = np.array([[run[f"{h}.{a}"][i] for a in "xyz"] for h in ("lhand", "rhand")])
+    box_px = in_pixels(carrying_page, corners, origin)
+    assert inside(mask, np.vstack([box_px, in_pixels(carrying_page, hands, origin)]),
+                  EDGE_PX) == 1.0
+    (l, t), (r, b) = box_px.min(axis=0), box_px.max(axis=0)
+    assert mask.sum() > 0.3 * (r - l) * (b - t), (mask.sum(), (l, t, r, b))
+    colours = on[mask].astype(int)
+    assert np.mean(colours[:, 0] > colours[:, 2] + 30) > 0.7  # tan: red well above blue
+    assert browser.errors == []
+
+
+def test_the_push_arrow_is_drawn_from_the_pelvis(browser, carrying_page, carrying, model):
+    """Switching the interaction forces on draws magenta along the pelvis arrow's projection
+    (the push, 2 m per body weight) and nothing outside the three arrows' extent."""
+    _, run, _ = carrying
+    i = int(np.argmin(np.abs(run["time"] - PUSH_TIME)))
+    on, origin = pixels_with(carrying_page, {"#show-interaction"})
+    off, _ = pixels_with(carrying_page, set())
+    mask = changed(on, off)
+    scale = vhfmu.replay_data.INTERACTION_FORCE_SCALE / model.body_weight
+    ends = []
+    for frame in ("lhand", "rhand", "pelvis"):
+        start = np.array([run[f"{frame}.{a}"][i] for a in "xyz"])
+        force = np.array([run[f"interaction.{frame}.force.{a}"][i] for a in "xyz"])
+        ends += [start, start + scale * force]
+    ends = in_pixels(carrying_page, np.array(ends), origin)
+    assert mask.sum() > 30
+    assert inside(mask, ends, 2 * EDGE_PX) == 1.0
+    colours = on.astype(int)
+    magenta = ((colours[..., 0] - colours[..., 1] > MAGENTA_MARGIN)
+               & (colours[..., 2] - colours[..., 1] > MAGENTA_MARGIN) & mask)
+    assert magenta.sum() > 0.5 * mask.sum()
+    pelvis_start, pelvis_end = ends[4], ends[5]
+    assert np.linalg.norm(pelvis_end - pelvis_start) > 20  # px: a visible arrow
+    for fraction in (0.25, 0.5, 0.75):  # along the shaft
+        x, y = np.round(pelvis_start + fraction * (pelvis_end - pelvis_start)).astype(int)
+        assert magenta[y - 3:y + 4, x - 3:x + 4].any(), (fraction, x, y)
+    assert browser.errors == [] and browser.blocked == []
