@@ -351,7 +351,8 @@ def test_replay_draws_a_box_csv_with_the_first_run(fmu_file, pushed_run, tmp_pat
     done = subprocess.run(command + ["--box-size", "0.5,0.4,0.2"], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert page_data(out)["runs"][0]["partners"][0]["size"] == pytest.approx([0.5, 0.4, 0.2])
-    write_plain_columns(tmp_path / "bad_box.csv", {"time": series["time"], "box.x": series["box.x"]})
+    write_plain_columns(tmp_path / "bad_box.csv",
+                        {"time": series["time"], "box.x": series["box.x"]})
     bad = subprocess.run(command[:-1] + [str(tmp_path / "bad_box.csv")], capture_output=True,
                          text=True)
     assert bad.returncode == 2 and "box.rotation" in bad.stderr

@@ -145,7 +145,8 @@ class BoxView {
     for (let h = 0; h < 2; h++) {
       const k = (i * this.nf + this.handFrames[h]) * 7;
       this.gripPositions.setXYZ(2 * h, run.frames[k], run.frames[k + 1], run.frames[k + 2]);
-      this.gripPositions.setXYZ(2 * h + 1, g[6 * i + 3 * h], g[6 * i + 3 * h + 1], g[6 * i + 3 * h + 2]);
+      const j = 6 * i + 3 * h;
+      this.gripPositions.setXYZ(2 * h + 1, g[j], g[j + 1], g[j + 2]);
     }
     this.gripPositions.needsUpdate = true;
   }

@@ -227,7 +227,8 @@ function hideUnusedToggles(model, runs) {
   const any = (has) => runs.some(has);
   const used = {
     'show-interaction': any((r) => model.frames.some((f) => r.series[`${f}Interaction`])),
-    'show-orientations': any((r) => r.series.lhandTargetOrientation || r.series.rhandTargetOrientation),
+    'show-orientations': any((r) => ['lhand', 'rhand'].some(
+      (h) => r.series[`${h}TargetOrientation`])),
     'show-partners': any((r) => r.partners.length > 0),
   };
   for (const [id, shown] of Object.entries(used)) {
