@@ -1,21 +1,27 @@
-# The core both FMI layers share: the variable table and the instance (a static library the
-# tests and the model description writer link too); then the FMI 2.0 layer: the shared library
-# VirtualHuman.so and the packed FMU; the FMI 3.0 layer: fmi3/CMakeLists.txt.
+# The FMI core every unit shares (core/: state machine, logging, FMU states); the body's unit on
+# it: the variable table and the instance (a static library the tests and the model description
+# writer link too); then the FMI 2.0 layer: the shared library VirtualHuman.so and the packed
+# FMU; the FMI 3.0 layer: fmi3/CMakeLists.txt.
+add_library(vh_fmu_core STATIC core/component.cpp)
+target_include_directories(vh_fmu_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(vh_fmu_core PUBLIC vh_snapshot)
+
 add_library(vh_fmu_interface STATIC variable_table.cpp model_description_fmi3.cpp instance.cpp
-  instance_values.cpp)
+  instance_values.cpp body_component.cpp)
 target_include_directories(vh_fmu_interface PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(vh_fmu_interface PUBLIC vh_model)
+target_link_libraries(vh_fmu_interface PUBLIC vh_model vh_fmu_core)
 target_compile_definitions(vh_fmu_interface PRIVATE VH_VERSION="${PROJECT_VERSION}")
 
-# A binary of one FMI layer: only that version's functions are exported (its symbol map).
+# A binary of one FMI layer for one unit (its library, which defines instantiateComponent): only
+# that version's functions are exported (its symbol map).
 # Everything else is linked in and hidden: the C++ runtime (libstdc++, libgcc), SUNDIALS, DAQP,
 # NLopt, urdfdom, console_bridge and TinyXML (static; see cmake/), so that the binary needs nothing
 # beyond glibc and an FMU ships no other library. runtime_release.cpp frees the static C++
 # runtime's emergency exception pool when the library is unloaded.
-function(vh_fmu_binary target glue symbol_map)
+function(vh_fmu_binary target output_name glue symbol_map unit)
   add_library(${target} SHARED ${glue} ${CMAKE_SOURCE_DIR}/fmu/runtime_release.cpp)
-  target_link_libraries(${target} PRIVATE vh_fmu_interface)
-  set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME VirtualHuman
+  target_link_libraries(${target} PRIVATE ${unit})
+  set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${output_name}
     LINK_DEPENDS ${symbol_map})
   target_link_options(${target} PRIVATE -Wl,--version-script=${symbol_map} -Wl,--exclude-libs,ALL)
   if(NOT VH_SANITIZE)
@@ -26,8 +32,8 @@ function(vh_fmu_binary target glue symbol_map)
   endif()
 endfunction()
 
-vh_fmu_binary(VirtualHuman fmi2/fmi2_functions.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/fmi2/exported_symbols.map)
+vh_fmu_binary(VirtualHuman VirtualHuman fmi2/fmi2_functions.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/fmi2/exported_symbols.map vh_fmu_interface)
 
 set(fmu_dir ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman)
 set(fmu_file ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman.fmu)

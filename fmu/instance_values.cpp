@@ -135,11 +135,11 @@ Status Instance::getInteger(const ValueReference vr[], size_t n, int value[], si
 }
 
 template <class B>
-Status Instance::getBoolean(const ValueReference vr[], size_t n, B value[], size_t n_values) {
+Status Instance::getBooleans(const ValueReference vr[], size_t n, B value[], size_t n_values) {
   return getNumbers(Call::kGetBoolean, VariableType::kBoolean, vr, n, value, n_values);
 }
-template Status Instance::getBoolean<int>(const ValueReference[], size_t, int[], size_t);
-template Status Instance::getBoolean<bool>(const ValueReference[], size_t, bool[], size_t);
+template Status Instance::getBooleans<int>(const ValueReference[], size_t, int[], size_t);
+template Status Instance::getBooleans<bool>(const ValueReference[], size_t, bool[], size_t);
 
 Status Instance::getString(const ValueReference vr[], size_t n, const char* value[],
                            size_t n_values) {
@@ -254,7 +254,8 @@ Status Instance::setInteger(const ValueReference vr[], size_t n, const int value
 }
 
 template <class B>
-Status Instance::setBoolean(const ValueReference vr[], size_t n, const B value[], size_t n_values) {
+Status Instance::setBooleans(const ValueReference vr[], size_t n, const B value[],
+                             size_t n_values) {
   const char* function = name(Call::kSetBoolean);
   if (!allowed(function, kSettable)) return Status::kError;
   if (n > 0 && (vr == nullptr || value == nullptr))
@@ -279,8 +280,8 @@ Status Instance::setBoolean(const ValueReference vr[], size_t n, const B value[]
   }
   return Status::kOK;
 }
-template Status Instance::setBoolean<int>(const ValueReference[], size_t, const int[], size_t);
-template Status Instance::setBoolean<bool>(const ValueReference[], size_t, const bool[], size_t);
+template Status Instance::setBooleans<int>(const ValueReference[], size_t, const int[], size_t);
+template Status Instance::setBooleans<bool>(const ValueReference[], size_t, const bool[], size_t);
 
 Status Instance::setString(const ValueReference vr[], size_t n, const char* const value[],
                            size_t n_values) {

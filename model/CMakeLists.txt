@@ -1,3 +1,8 @@
+# The snapshot format of FMU states (serialization/): shared by every FMU unit.
+add_library(vh_snapshot STATIC serialization/snapshot_archive.cpp)
+target_include_directories(vh_snapshot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vh_snapshot PUBLIC Eigen3::Eigen)
+
 # The virtual human: multibody model (URDF loader, Model/Data) and its dynamics algorithms.
 add_library(vh_model STATIC
   multibody/model.cpp
@@ -24,7 +29,6 @@ add_library(vh_model STATIC
   simulation/closed_loop.cpp
   simulation/scenario.cpp
   simulation/cosimulation.cpp
-  serialization/snapshot_archive.cpp
   control/motion_constraint.cpp
   control/priority_levels.cpp
   control/controller.cpp
@@ -32,4 +36,4 @@ add_library(vh_model STATIC
 target_include_directories(vh_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # urdfdom and TinyXML: the static builds of cmake/urdfdom.cmake, so that the tests parse with the
 # same code as the FMU.
-target_link_libraries(vh_model PUBLIC Eigen3::Eigen vh_solver PRIVATE vh_urdfdom_model vh_tinyxml)
+target_link_libraries(vh_model PUBLIC Eigen3::Eigen vh_solver vh_snapshot PRIVATE vh_urdfdom_model vh_tinyxml)

@@ -1,6 +1,7 @@
-// The exported FMI 2.0 functions: each checks its instance pointer, forwards to the core
-// (fmu/instance.hpp) with FMI 2.0's names and types, and turns any exception into an error
-// status with a logged message. Nothing else is exported (fmu/fmi2/exported_symbols.map).
+// The exported FMI 2.0 functions of every FMU of this project: each checks its instance pointer,
+// forwards to the shared core (fmu/core/component.hpp, and the unit this binary links: the body
+// or the box) with FMI 2.0's names and types, and turns any exception into an error status with
+// a logged message. Nothing else is exported (fmu/fmi2/exported_symbols.map).
 #include <cstdint>
 #include <cstring>
 #include <exception>
@@ -8,13 +9,13 @@
 #include <new>
 #include <string>
 
+#include "fmu/core/component.hpp"
 #include "fmu/fmi2/fmi2_abi.h"
-#include "fmu/instance.hpp"
 
 namespace {
 
 using vh::fmu::Call;
-using vh::fmu::Instance;
+using vh::fmu::Component;
 using vh::fmu::Status;
 
 static_assert(static_cast<int>(Status::kOK) == fmi2OK &&
@@ -55,7 +56,7 @@ constexpr const char* kCallNames[] = {
 };
 static_assert(std::size(kCallNames) == static_cast<std::size_t>(Call::kCount));
 constexpr const char* kTypeNames[] = {"Real", "Integer", "Boolean", "String"};
-// FMI 2.0: every element of q, v, tau, contact.fn is a scalar of its own.
+// FMI 2.0: every element of an array (the body's q, v, tau, ...) is a scalar of its own.
 constexpr vh::fmu::Dialect kDialect{kCallNames, kTypeNames, false};
 
 // '%' doubled: FMI 2.0's logger is printf-like.
@@ -122,7 +123,7 @@ int enumBits(const Enum& value) {
 template <class Body>
 fmi2Status guarded(fmi2Component c, const char* function, Body&& body) {
   if (c == nullptr) return fmi2Error;  // no instance, so no logger to say why
-  Instance& instance = *static_cast<Instance*>(c);
+  Component& instance = *static_cast<Component*>(c);
   try {
     return fmi2(body(instance));
   } catch (const std::bad_alloc&) {
@@ -158,7 +159,7 @@ fmi2Component instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String 
                            ": this FMU is for co-simulation only (fmi2CoSimulation = 1)");
     return nullptr;
   }
-  const std::string guid = vh::fmu::interfaceGuid();
+  const std::string guid = vh::fmu::componentToken();
   if (fmuGUID == nullptr || guid != fmuGUID) {
     logWithoutInstance(functions, instanceName,
                        std::string("fmi2Instantiate: GUID '") + (fmuGUID ? fmuGUID : "NULL") +
@@ -181,14 +182,15 @@ fmi2Component instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String 
       callbacks.logger(callbacks.componentEnvironment, name.c_str(), fmi2(status), category,
                        percentEscaped(message).c_str());
     };
-  return new Instance(name, directory, std::move(logger), loggingOn == fmi2True, kDialect);
+  return vh::fmu::instantiateComponent(name, directory, std::move(logger), loggingOn == fmi2True,
+                                       kDialect);
 }
 
 // The status queries of FMI 2.0 (4.2.3), from what the core's last step left.
 constexpr unsigned kAfterStep =
     vh::fmu::kStepComplete | vh::fmu::kStepFailed | vh::fmu::kTerminated;
 
-Status notProvided(Instance& i, const char* function, int kind, const char* provided) {
+Status notProvided(Component& i, const char* function, int kind, const char* provided) {
   // FMI 2.0, 4.2.3: a status the slave cannot give is answered with fmi2Discard.
   i.log(Status::kDiscard, vh::fmu::LogCategory::kWarning,
         std::string(function) + ": status kind " + std::to_string(kind) + " is not provided" +
@@ -196,7 +198,7 @@ Status notProvided(Instance& i, const char* function, int kind, const char* prov
   return Status::kDiscard;
 }
 
-Status getStatus(Instance& i, int kind, fmi2Status* value) {
+Status getStatus(Component& i, int kind, fmi2Status* value) {
   if (!i.allowed("fmi2GetStatus", kAfterStep)) return Status::kError;
   if (value == nullptr) return i.refuse("fmi2GetStatus: value is NULL");
   if (kind != fmi2DoStepStatus) return notProvided(i, "fmi2GetStatus", kind, "fmi2DoStepStatus");
@@ -204,7 +206,7 @@ Status getStatus(Instance& i, int kind, fmi2Status* value) {
   return Status::kOK;
 }
 
-Status getRealStatus(Instance& i, int kind, fmi2Real* value) {
+Status getRealStatus(Component& i, int kind, fmi2Real* value) {
   if (!i.allowed("fmi2GetRealStatus", kAfterStep)) return Status::kError;
   if (value == nullptr) return i.refuse("fmi2GetRealStatus: value is NULL");
   if (kind != fmi2LastSuccessfulTime)
@@ -213,7 +215,7 @@ Status getRealStatus(Instance& i, int kind, fmi2Real* value) {
   return Status::kOK;
 }
 
-Status getBooleanStatus(Instance& i, int kind, fmi2Boolean* value) {
+Status getBooleanStatus(Component& i, int kind, fmi2Boolean* value) {
   if (!i.allowed("fmi2GetBooleanStatus", kAfterStep)) return Status::kError;
   if (value == nullptr) return i.refuse("fmi2GetBooleanStatus: value is NULL");
   if (kind != fmi2Terminated) return notProvided(i, "fmi2GetBooleanStatus", kind, "fmi2Terminated");
@@ -221,13 +223,13 @@ Status getBooleanStatus(Instance& i, int kind, fmi2Boolean* value) {
   return Status::kOK;
 }
 
-Status getIntegerStatus(Instance& i, int kind, fmi2Integer* value) {
+Status getIntegerStatus(Component& i, int kind, fmi2Integer* value) {
   if (!i.allowed("fmi2GetIntegerStatus", kAfterStep)) return Status::kError;
   if (value == nullptr) return i.refuse("fmi2GetIntegerStatus: value is NULL");
   return notProvided(i, "fmi2GetIntegerStatus", kind, "");
 }
 
-Status getStringStatus(Instance& i, int kind, fmi2String* value) {
+Status getStringStatus(Component& i, int kind, fmi2String* value) {
   if (!i.allowed("fmi2GetStringStatus", kAfterStep)) return Status::kError;
   if (value == nullptr) return i.refuse("fmi2GetStringStatus: value is NULL");
   return notProvided(i, "fmi2GetStringStatus", kind, "");  // fmi2PendingStatus: never pending
@@ -261,19 +263,19 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
 }
 
 void fmi2FreeInstance(fmi2Component c) {
-  delete static_cast<Instance*>(c);
+  delete static_cast<Component*>(c);
 }
 
 fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories,
                                const fmi2String categories[]) {
-  return guarded(c, "fmi2SetDebugLogging", [&](Instance& i) {
+  return guarded(c, "fmi2SetDebugLogging", [&](Component& i) {
     return i.setDebugLogging(loggingOn == fmi2True, nCategories, categories);
   });
 }
 
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fmi2Real tolerance,
                                fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime) {
-  return guarded(c, "fmi2SetupExperiment", [&](Instance& i) {
+  return guarded(c, "fmi2SetupExperiment", [&](Component& i) {
     return i.setupExperiment(toleranceDefined == fmi2True, tolerance, startTime,
                              stopTimeDefined == fmi2True, stopTime);
   });
@@ -281,93 +283,95 @@ fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined, fm
 
 fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
   return guarded(c, "fmi2EnterInitializationMode",
-                 [](Instance& i) { return i.enterInitializationMode(); });
+                 [](Component& i) { return i.enterInitializationMode(); });
 }
 
 fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
   return guarded(c, "fmi2ExitInitializationMode",
-                 [](Instance& i) { return i.exitInitializationMode(); });
+                 [](Component& i) { return i.exitInitializationMode(); });
 }
 
 fmi2Status fmi2Terminate(fmi2Component c) {
-  return guarded(c, "fmi2Terminate", [](Instance& i) { return i.terminate(); });
+  return guarded(c, "fmi2Terminate", [](Component& i) { return i.terminate(); });
 }
 
 fmi2Status fmi2Reset(fmi2Component c) {
-  return guarded(c, "fmi2Reset", [](Instance& i) { return i.reset(); });
+  return guarded(c, "fmi2Reset", [](Component& i) { return i.reset(); });
 }
 
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                        fmi2Real value[]) {
-  return guarded(c, "fmi2GetReal", [&](Instance& i) { return i.getReal(vr, nvr, value, nvr); });
+  return guarded(c, "fmi2GetReal", [&](Component& i) { return i.getReal(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                           fmi2Integer value[]) {
   return guarded(c, "fmi2GetInteger",
-                 [&](Instance& i) { return i.getInteger(vr, nvr, value, nvr); });
+                 [&](Component& i) { return i.getInteger(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                           fmi2Boolean value[]) {
   return guarded(c, "fmi2GetBoolean",
-                 [&](Instance& i) { return i.getBoolean(vr, nvr, value, nvr); });
+                 [&](Component& i) { return i.getBoolean(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                          fmi2String value[]) {
-  return guarded(c, "fmi2GetString", [&](Instance& i) { return i.getString(vr, nvr, value, nvr); });
+  return guarded(c, "fmi2GetString",
+                 [&](Component& i) { return i.getString(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                        const fmi2Real value[]) {
-  return guarded(c, "fmi2SetReal", [&](Instance& i) { return i.setReal(vr, nvr, value, nvr); });
+  return guarded(c, "fmi2SetReal", [&](Component& i) { return i.setReal(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                           const fmi2Integer value[]) {
   return guarded(c, "fmi2SetInteger",
-                 [&](Instance& i) { return i.setInteger(vr, nvr, value, nvr); });
+                 [&](Component& i) { return i.setInteger(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                           const fmi2Boolean value[]) {
   return guarded(c, "fmi2SetBoolean",
-                 [&](Instance& i) { return i.setBoolean(vr, nvr, value, nvr); });
+                 [&](Component& i) { return i.setBoolean(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                          const fmi2String value[]) {
-  return guarded(c, "fmi2SetString", [&](Instance& i) { return i.setString(vr, nvr, value, nvr); });
+  return guarded(c, "fmi2SetString",
+                 [&](Component& i) { return i.setString(vr, nvr, value, nvr); });
 }
 
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* state) {
-  return guarded(c, "fmi2GetFMUstate", [&](Instance& i) { return i.getState(state); });
+  return guarded(c, "fmi2GetFMUstate", [&](Component& i) { return i.getState(state); });
 }
 
 fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate state) {
-  return guarded(c, "fmi2SetFMUstate", [&](Instance& i) { return i.setState(state); });
+  return guarded(c, "fmi2SetFMUstate", [&](Component& i) { return i.setState(state); });
 }
 
 fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* state) {
-  return guarded(c, "fmi2FreeFMUstate", [&](Instance& i) { return i.freeState(state); });
+  return guarded(c, "fmi2FreeFMUstate", [&](Component& i) { return i.freeState(state); });
 }
 
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate state, size_t* size) {
   return guarded(c, "fmi2SerializedFMUstateSize",
-                 [&](Instance& i) { return i.serializedStateSize(state, size); });
+                 [&](Component& i) { return i.serializedStateSize(state, size); });
 }
 
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte serializedState[],
                                  size_t size) {
-  return guarded(c, "fmi2SerializeFMUstate", [&](Instance& i) {
+  return guarded(c, "fmi2SerializeFMUstate", [&](Component& i) {
     return i.serializeState(state, reinterpret_cast<std::uint8_t*>(serializedState), size);
   });
 }
 
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size,
                                    fmi2FMUstate* state) {
-  return guarded(c, "fmi2DeSerializeFMUstate", [&](Instance& i) {
+  return guarded(c, "fmi2DeSerializeFMUstate", [&](Component& i) {
     return i.deserializeState(reinterpret_cast<const std::uint8_t*>(serializedState), size, state);
   });
 }
@@ -375,14 +379,14 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedSta
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference[], size_t,
                                         const fmi2ValueReference[], size_t, const fmi2Real[],
                                         fmi2Real[]) {
-  return guarded(c, "fmi2GetDirectionalDerivative", [](Instance& i) {
+  return guarded(c, "fmi2GetDirectionalDerivative", [](Component& i) {
     return i.unsupported("fmi2GetDirectionalDerivative", "providesDirectionalDerivative=false");
   });
 }
 
 // Model exchange: not this FMU's type.
 #define VH_MODEL_EXCHANGE_ONLY(name)                                              \
-  return guarded(c, name, [](Instance& i) {                                       \
+  return guarded(c, name, [](Component& i) {                                      \
     return i.unsupported(name, "this is a co-simulation FMU (no ModelExchange)"); \
   })
 
@@ -419,7 +423,7 @@ fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real[], size_t
 
 fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t,
                                        const fmi2Integer[], const fmi2Real[]) {
-  return guarded(c, "fmi2SetRealInputDerivatives", [](Instance& i) {
+  return guarded(c, "fmi2SetRealInputDerivatives", [](Component& i) {
     return i.unsupported("fmi2SetRealInputDerivatives",
                          "canInterpolateInputs=false: inputs are held over each step");
   });
@@ -427,46 +431,47 @@ fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference
 
 fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t,
                                         const fmi2Integer[], fmi2Real[]) {
-  return guarded(c, "fmi2GetRealOutputDerivatives", [](Instance& i) {
+  return guarded(c, "fmi2GetRealOutputDerivatives", [](Component& i) {
     return i.unsupported("fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder=0");
   });
 }
 
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
                       fmi2Real communicationStepSize, fmi2Boolean) {
-  return guarded(c, "fmi2DoStep", [&](Instance& i) {
+  return guarded(c, "fmi2DoStep", [&](Component& i) {
     return i.doStep(currentCommunicationPoint, communicationStepSize);
   });
 }
 
 fmi2Status fmi2CancelStep(fmi2Component c) {
-  return guarded(c, "fmi2CancelStep", [](Instance& i) {
+  return guarded(c, "fmi2CancelStep", [](Component& i) {
     return i.unsupported("fmi2CancelStep", "fmi2DoStep never returns fmi2Pending");
   });
 }
 
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status* value) {
-  return guarded(c, "fmi2GetStatus", [&](Instance& i) { return getStatus(i, enumBits(s), value); });
+  return guarded(c, "fmi2GetStatus",
+                 [&](Component& i) { return getStatus(i, enumBits(s), value); });
 }
 
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real* value) {
   return guarded(c, "fmi2GetRealStatus",
-                 [&](Instance& i) { return getRealStatus(i, enumBits(s), value); });
+                 [&](Component& i) { return getRealStatus(i, enumBits(s), value); });
 }
 
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind s, fmi2Integer* value) {
   return guarded(c, "fmi2GetIntegerStatus",
-                 [&](Instance& i) { return getIntegerStatus(i, enumBits(s), value); });
+                 [&](Component& i) { return getIntegerStatus(i, enumBits(s), value); });
 }
 
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean* value) {
   return guarded(c, "fmi2GetBooleanStatus",
-                 [&](Instance& i) { return getBooleanStatus(i, enumBits(s), value); });
+                 [&](Component& i) { return getBooleanStatus(i, enumBits(s), value); });
 }
 
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind s, fmi2String* value) {
   return guarded(c, "fmi2GetStringStatus",
-                 [&](Instance& i) { return getStringStatus(i, enumBits(s), value); });
+                 [&](Component& i) { return getStringStatus(i, enumBits(s), value); });
 }
 
 }  // extern "C"

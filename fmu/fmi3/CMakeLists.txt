@@ -1,7 +1,7 @@
 # The FMI 3.0 layer: the shared library (binaries/x86_64-linux/VirtualHuman.so, the
 # modelIdentifier as for FMI 2.0) and the packed VirtualHuman-fmi3.fmu, next to VirtualHuman.fmu.
-vh_fmu_binary(VirtualHuman_fmi3 ${CMAKE_CURRENT_SOURCE_DIR}/fmi3_functions.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.map)
+vh_fmu_binary(VirtualHuman_fmi3 VirtualHuman ${CMAKE_CURRENT_SOURCE_DIR}/fmi3_functions.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.map vh_fmu_interface)
 
 set(fmu3_dir ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman)
 set(fmu3_file ${CMAKE_BINARY_DIR}/fmu/VirtualHuman-fmi3.fmu)

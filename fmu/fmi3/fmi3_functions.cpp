@@ -1,5 +1,6 @@
-// The exported FMI 3.0 functions (co-simulation): each checks its instance pointer, forwards to
-// the core (fmu/instance.hpp) with FMI 3.0's names and types, and turns any exception into an
+// The exported FMI 3.0 functions (co-simulation) of every FMU of this project: each checks its
+// instance pointer, forwards to the shared core (fmu/core/component.hpp, and the unit this binary
+// links: the body or the box) with FMI 3.0's names and types, and turns any exception into an
 // error status with a logged message. The functions of the other interfaces, of events, clocks
 // and derivatives are exported too (the standard lists them all) and refuse with a reason.
 // Nothing else is exported (fmu/fmi3/exported_symbols.map).
@@ -9,13 +10,13 @@
 #include <new>
 #include <string>
 
+#include "fmu/core/component.hpp"
 #include "fmu/fmi3/fmi3_abi.h"
-#include "fmu/instance.hpp"
 
 namespace {
 
 using vh::fmu::Call;
-using vh::fmu::Instance;
+using vh::fmu::Component;
 using vh::fmu::Status;
 
 static_assert(static_cast<int>(Status::kOK) == fmi3OK &&
@@ -58,13 +59,14 @@ constexpr const char* kCallNames[] = {
 };
 static_assert(std::size(kCallNames) == static_cast<std::size_t>(Call::kCount));
 constexpr const char* kTypeNames[] = {"Float64", "Int32", "Boolean", "String"};
-// FMI 3.0: q, v, tau and contact.fn are arrays, each one value reference (its first element's).
+// FMI 3.0: arrays (the body's q, v, tau, ...) are each one value reference (their first
+// element's).
 constexpr vh::fmu::Dialect kDialect{kCallNames, kTypeNames, true};
 
 template <class Body>
 fmi3Status guarded(fmi3Instance c, const char* function, Body&& body) {
   if (c == nullptr) return fmi3Error;  // no instance, so no logger to say why
-  Instance& instance = *static_cast<Instance*>(c);
+  Component& instance = *static_cast<Component*>(c);
   try {
     return fmi3(body(instance));
   } catch (const std::bad_alloc&) {
@@ -80,14 +82,14 @@ fmi3Status guarded(fmi3Instance c, const char* function, Body&& body) {
 
 // A call this FMU does not provide: fmi3Error, and the reason in the log.
 fmi3Status refused(fmi3Instance c, const char* function, const char* why) {
-  return guarded(c, function, [&](Instance& i) { return i.unsupported(function, why); });
+  return guarded(c, function, [&](Component& i) { return i.unsupported(function, why); });
 }
 
 // Getters and setters of types the FMU has no variable of: nothing to do for no reference, else
 // the reference cannot be one of that type.
 fmi3Status noVariableOfType(fmi3Instance c, const char* function, const char* type,
                             const fmi3ValueReference vr[], size_t nvr) {
-  return guarded(c, function, [&](Instance& i) {
+  return guarded(c, function, [&](Component& i) {
     if (nvr == 0) return Status::kOK;
     return i.refuse(std::string(function) + ": value reference " +
                     (vr ? std::to_string(vr[0]) : std::string("NULL")) +
@@ -116,7 +118,7 @@ fmi3Instance instantiate(fmi3String instanceName, fmi3String token, fmi3String r
     logWithoutInstance(environment, log, std::string(function) + ": instanceName is empty");
     return nullptr;
   }
-  const std::string guid = vh::fmu::interfaceGuid();
+  const std::string guid = vh::fmu::componentToken();
   if (token == nullptr || guid != token) {
     logWithoutInstance(environment, log,
                        std::string(function) + ": instantiationToken '" + (token ? token : "NULL") +
@@ -151,7 +153,7 @@ fmi3Instance instantiate(fmi3String instanceName, fmi3String token, fmi3String r
     logger = [environment, log](Status status, const char* category, const char* message) {
       log(environment, fmi3(status), category, message);
     };
-  return new Instance(name, directory, std::move(logger), loggingOn, kDialect);
+  return vh::fmu::instantiateComponent(name, directory, std::move(logger), loggingOn, kDialect);
 }
 
 }  // namespace
@@ -164,7 +166,7 @@ const char* fmi3GetVersion(void) {
 
 fmi3Status fmi3SetDebugLogging(fmi3Instance c, fmi3Boolean loggingOn, size_t nCategories,
                                const fmi3String categories[]) {
-  return guarded(c, "fmi3SetDebugLogging", [&](Instance& i) {
+  return guarded(c, "fmi3SetDebugLogging", [&](Component& i) {
     return i.setDebugLogging(loggingOn, nCategories, categories);
   });
 }
@@ -208,13 +210,13 @@ fmi3Instance fmi3InstantiateScheduledExecution(fmi3String, fmi3String, fmi3Strin
 }
 
 void fmi3FreeInstance(fmi3Instance c) {
-  delete static_cast<Instance*>(c);
+  delete static_cast<Component*>(c);
 }
 
 fmi3Status fmi3EnterInitializationMode(fmi3Instance c, fmi3Boolean toleranceDefined,
                                        fmi3Float64 tolerance, fmi3Float64 startTime,
                                        fmi3Boolean stopTimeDefined, fmi3Float64 stopTime) {
-  return guarded(c, "fmi3EnterInitializationMode", [&](Instance& i) {
+  return guarded(c, "fmi3EnterInitializationMode", [&](Component& i) {
     const Status setup =
         i.setupExperiment(toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime);
     if (setup != Status::kOK && setup != Status::kWarning) return setup;
@@ -225,7 +227,7 @@ fmi3Status fmi3EnterInitializationMode(fmi3Instance c, fmi3Boolean toleranceDefi
 
 fmi3Status fmi3ExitInitializationMode(fmi3Instance c) {
   return guarded(c, "fmi3ExitInitializationMode",
-                 [](Instance& i) { return i.exitInitializationMode(); });
+                 [](Component& i) { return i.exitInitializationMode(); });
 }
 
 fmi3Status fmi3EnterEventMode(fmi3Instance c) {
@@ -233,59 +235,59 @@ fmi3Status fmi3EnterEventMode(fmi3Instance c) {
 }
 
 fmi3Status fmi3Terminate(fmi3Instance c) {
-  return guarded(c, "fmi3Terminate", [](Instance& i) { return i.terminate(); });
+  return guarded(c, "fmi3Terminate", [](Component& i) { return i.terminate(); });
 }
 
 fmi3Status fmi3Reset(fmi3Instance c) {
-  return guarded(c, "fmi3Reset", [](Instance& i) { return i.reset(); });
+  return guarded(c, "fmi3Reset", [](Component& i) { return i.reset(); });
 }
 
 fmi3Status fmi3GetFloat64(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr,
                           fmi3Float64 values[], size_t nValues) {
   return guarded(c, "fmi3GetFloat64",
-                 [&](Instance& i) { return i.getReal(vr, nvr, values, nValues); });
+                 [&](Component& i) { return i.getReal(vr, nvr, values, nValues); });
 }
 
 fmi3Status fmi3SetFloat64(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr,
                           const fmi3Float64 values[], size_t nValues) {
   return guarded(c, "fmi3SetFloat64",
-                 [&](Instance& i) { return i.setReal(vr, nvr, values, nValues); });
+                 [&](Component& i) { return i.setReal(vr, nvr, values, nValues); });
 }
 
 fmi3Status fmi3GetInt32(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr,
                         fmi3Int32 values[], size_t nValues) {
   return guarded(c, "fmi3GetInt32",
-                 [&](Instance& i) { return i.getInteger(vr, nvr, values, nValues); });
+                 [&](Component& i) { return i.getInteger(vr, nvr, values, nValues); });
 }
 
 fmi3Status fmi3SetInt32(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr,
                         const fmi3Int32 values[], size_t nValues) {
   return guarded(c, "fmi3SetInt32",
-                 [&](Instance& i) { return i.setInteger(vr, nvr, values, nValues); });
+                 [&](Component& i) { return i.setInteger(vr, nvr, values, nValues); });
 }
 
 fmi3Status fmi3GetBoolean(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr,
                           fmi3Boolean values[], size_t nValues) {
   return guarded(c, "fmi3GetBoolean",
-                 [&](Instance& i) { return i.getBoolean(vr, nvr, values, nValues); });
+                 [&](Component& i) { return i.getBoolean(vr, nvr, values, nValues); });
 }
 
 fmi3Status fmi3SetBoolean(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr,
                           const fmi3Boolean values[], size_t nValues) {
   return guarded(c, "fmi3SetBoolean",
-                 [&](Instance& i) { return i.setBoolean(vr, nvr, values, nValues); });
+                 [&](Component& i) { return i.setBoolean(vr, nvr, values, nValues); });
 }
 
 fmi3Status fmi3GetString(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr,
                          fmi3String values[], size_t nValues) {
   return guarded(c, "fmi3GetString",
-                 [&](Instance& i) { return i.getString(vr, nvr, values, nValues); });
+                 [&](Component& i) { return i.getString(vr, nvr, values, nValues); });
 }
 
 fmi3Status fmi3SetString(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr,
                          const fmi3String values[], size_t nValues) {
   return guarded(c, "fmi3SetString",
-                 [&](Instance& i) { return i.setString(vr, nvr, values, nValues); });
+                 [&](Component& i) { return i.setString(vr, nvr, values, nValues); });
 }
 
 // The types this FMU has no variable of.
@@ -341,32 +343,32 @@ fmi3Status fmi3GetVariableDependencies(fmi3Instance c, fmi3ValueReference, size_
 }
 
 fmi3Status fmi3GetFMUState(fmi3Instance c, fmi3FMUState* state) {
-  return guarded(c, "fmi3GetFMUState", [&](Instance& i) { return i.getState(state); });
+  return guarded(c, "fmi3GetFMUState", [&](Component& i) { return i.getState(state); });
 }
 
 fmi3Status fmi3SetFMUState(fmi3Instance c, fmi3FMUState state) {
-  return guarded(c, "fmi3SetFMUState", [&](Instance& i) { return i.setState(state); });
+  return guarded(c, "fmi3SetFMUState", [&](Component& i) { return i.setState(state); });
 }
 
 fmi3Status fmi3FreeFMUState(fmi3Instance c, fmi3FMUState* state) {
-  return guarded(c, "fmi3FreeFMUState", [&](Instance& i) { return i.freeState(state); });
+  return guarded(c, "fmi3FreeFMUState", [&](Component& i) { return i.freeState(state); });
 }
 
 fmi3Status fmi3SerializedFMUStateSize(fmi3Instance c, fmi3FMUState state, size_t* size) {
   return guarded(c, "fmi3SerializedFMUStateSize",
-                 [&](Instance& i) { return i.serializedStateSize(state, size); });
+                 [&](Component& i) { return i.serializedStateSize(state, size); });
 }
 
 fmi3Status fmi3SerializeFMUState(fmi3Instance c, fmi3FMUState state, fmi3Byte serializedState[],
                                  size_t size) {
   return guarded(c, "fmi3SerializeFMUState",
-                 [&](Instance& i) { return i.serializeState(state, serializedState, size); });
+                 [&](Component& i) { return i.serializeState(state, serializedState, size); });
 }
 
 fmi3Status fmi3DeserializeFMUState(fmi3Instance c, const fmi3Byte serializedState[], size_t size,
                                    fmi3FMUState* state) {
   return guarded(c, "fmi3DeserializeFMUState",
-                 [&](Instance& i) { return i.deserializeState(serializedState, size, state); });
+                 [&](Component& i) { return i.deserializeState(serializedState, size, state); });
 }
 
 fmi3Status fmi3GetDirectionalDerivative(fmi3Instance c, const fmi3ValueReference[], size_t,
@@ -484,7 +486,7 @@ fmi3Status fmi3DoStep(fmi3Instance c, fmi3Float64 currentCommunicationPoint,
                       fmi3Float64 communicationStepSize, fmi3Boolean,
                       fmi3Boolean* eventHandlingNeeded, fmi3Boolean* terminateSimulation,
                       fmi3Boolean* earlyReturn, fmi3Float64* lastSuccessfulTime) {
-  return guarded(c, "fmi3DoStep", [&](Instance& i) {
+  return guarded(c, "fmi3DoStep", [&](Component& i) {
     if (eventHandlingNeeded == nullptr || terminateSimulation == nullptr ||
         earlyReturn == nullptr || lastSuccessfulTime == nullptr)
       return i.refuse(
