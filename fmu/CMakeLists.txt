@@ -1,7 +1,7 @@
 # The FMI core every unit shares (core/: state machine, logging, FMU states); the body's unit on
 # it: the variable table and the instance (a static library the tests and the model description
 # writer link too); then the FMI 2.0 layer: the shared library VirtualHuman.so and the packed
-# FMU; the FMI 3.0 layer: fmi3/CMakeLists.txt.
+# FMU; the FMI 3.0 layer: fmi3/CMakeLists.txt; the box, a second unit: box/CMakeLists.txt.
 add_library(vh_fmu_core STATIC core/component.cpp)
 target_include_directories(vh_fmu_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vh_fmu_core PUBLIC vh_snapshot)
@@ -56,3 +56,5 @@ add_custom_target(VirtualHuman_fmu ALL DEPENDS ${fmu_file})
 
 # The FMI 3.0 FMU, from the same core and the shipped libraries above.
 add_subdirectory(fmi3)
+# The box carried in both hands, the body's partner FMU, on the same core and glue.
+add_subdirectory(box)

@@ -1,4 +1,4 @@
-# The snapshot format of FMU states (serialization/): shared by every FMU unit.
+# The snapshot format of FMU states (serialization/): shared by every unit (the body, the box).
 add_library(vh_snapshot STATIC serialization/snapshot_archive.cpp)
 target_include_directories(vh_snapshot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vh_snapshot PUBLIC Eigen3::Eigen)
@@ -37,3 +37,6 @@ target_include_directories(vh_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # urdfdom and TinyXML: the static builds of cmake/urdfdom.cmake, so that the tests parse with the
 # same code as the FMU.
 target_link_libraries(vh_model PUBLIC Eigen3::Eigen vh_solver vh_snapshot PRIVATE vh_urdfdom_model vh_tinyxml)
+
+# The partners of the body in co-simulation: the box carried in both hands.
+add_subdirectory(partners/box)

@@ -9,3 +9,4 @@ add_custom_target(update_model_description
   COMMAND vh_write_model_description --fmi3 ${VH_URDF}
     ${CMAKE_CURRENT_SOURCE_DIR}/modelDescription-fmi3.xml
   COMMENT "Writing modelDescription/modelDescription{,-fmi3}.xml from the variable table")
+add_subdirectory(box)
