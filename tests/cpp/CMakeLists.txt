@@ -53,3 +53,11 @@ endif()
 add_executable(vh_write_paper_reference write_paper_reference.cpp)
 target_link_libraries(vh_write_paper_reference PRIVATE vh_model vh_solver GTest::gtest)
 target_compile_definitions(vh_write_paper_reference PRIVATE VH_DEFAULT_URDF="${VH_URDF}")
+
+# The box carried in both hands: its physics, and its FMU through the shared FMI 2.0 and 3.0
+# glue linked in with the box's unit.
+add_executable(vh_box_tests box_model_test.cpp box_fmu_test.cpp
+  ${CMAKE_SOURCE_DIR}/fmu/fmi2/fmi2_functions.cpp ${CMAKE_SOURCE_DIR}/fmu/fmi3/fmi3_functions.cpp)
+target_link_libraries(vh_box_tests PRIVATE vh_box_fmu GTest::gtest_main)
+target_compile_definitions(vh_box_tests PRIVATE VH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(vh_box_tests DISCOVERY_TIMEOUT 60)

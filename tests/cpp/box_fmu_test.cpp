@@ -1,0 +1,318 @@
+// The Box FMU through its FMI 2.0 and FMI 3.0 functions (the shared glue linked in, with the
+// box's unit): start in equilibrium, no box at mass 0, FMU states bit for bit, refused values,
+// the state machine, and the checked-in model descriptions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "fmu/box/box_variables.hpp"
+#include "fmu/fmi2/fmi2_abi.h"
+#include "fmu/fmi3/fmi3_abi.h"
+
+namespace vh::test {
+namespace {
+
+using vh::fmu::box::variables;
+
+struct Log {
+  std::vector<std::string> messages;
+  std::string all() const {
+    std::string text;
+    for (const std::string& m : messages) text += m + "\n";
+    return text;
+  }
+  std::string last() const { return messages.empty() ? "" : messages.back(); }
+};
+
+void logger(fmi2ComponentEnvironment env, fmi2String, fmi2Status status, fmi2String category,
+            fmi2String message, ...) {
+  static_cast<Log*>(env)->messages.push_back(std::string(category) + " [" + std::to_string(status) +
+                                             "] " + message);
+}
+
+fmi2ValueReference vr(const std::string& name) {
+  const auto& table = variables();
+  for (std::size_t i = 0; i < table.size(); ++i)
+    if (table[i].name == name) return static_cast<fmi2ValueReference>(i);
+  ADD_FAILURE() << "no variable " << name;
+  return 0;
+}
+
+class Box2 {
+ public:
+  Box2() : callbacks_{logger, nullptr, nullptr, nullptr, &log} {
+    c = fmi2Instantiate("box", fmi2CoSimulation, vh::fmu::box::interfaceGuid().c_str(),
+                        "file:///tmp", &callbacks_, fmi2False, fmi2False);
+  }
+  ~Box2() { fmi2FreeInstance(c); }
+  Box2(const Box2&) = delete;
+  Box2& operator=(const Box2&) = delete;
+
+  fmi2Status set(const std::string& name, double value) {
+    const fmi2ValueReference r = vr(name);
+    return fmi2SetReal(c, &r, 1, &value);
+  }
+  double get(const std::string& name) {
+    const fmi2ValueReference r = vr(name);
+    double value = std::nan("");
+    EXPECT_EQ(fmi2GetReal(c, &r, 1, &value), fmi2OK) << log.all();
+    return value;
+  }
+  // Every output, in table order.
+  std::vector<double> outputs() {
+    std::vector<fmi2ValueReference> refs;
+    for (std::size_t i = 0; i < variables().size(); ++i)
+      if (!variables()[i].settable()) refs.push_back(static_cast<fmi2ValueReference>(i));
+    std::vector<double> values(refs.size());
+    EXPECT_EQ(fmi2GetReal(c, refs.data(), refs.size(), values.data()), fmi2OK) << log.all();
+    return values;
+  }
+  void initialize() {
+    ASSERT_EQ(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK) << log.all();
+    ASSERT_EQ(fmi2EnterInitializationMode(c), fmi2OK) << log.all();
+    ASSERT_EQ(fmi2ExitInitializationMode(c), fmi2OK) << log.all();
+  }
+  void steps(int n, double h = 1e-3) {
+    for (int k = 0; k < n; ++k, t += h)
+      ASSERT_EQ(fmi2DoStep(c, t, h, fmi2True), fmi2OK) << log.all();
+  }
+
+  Log log;
+  fmi2Component c = nullptr;
+  double t = 0.0;
+
+ private:
+  fmi2CallbackFunctions callbacks_;
+};
+
+bool same(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+TEST(BoxFmu, HeldHandsCarryHalfTheWeightEachAndNothingMoves) {
+  Box2 box;
+  ASSERT_NE(box.c, nullptr) << box.log.all();
+  box.initialize();
+  const double half_weight = 5.0 * 9.81 / 2;
+  EXPECT_NEAR(box.get("interaction.lhand.force.z"), -half_weight, 1e-9);
+  box.steps(1000);
+  for (const char* hand : {"lhand", "rhand"}) {
+    const std::string f = std::string("interaction.") + hand + ".force.";
+    EXPECT_NEAR(box.get(f + "z"), -half_weight, 1e-9) << hand;
+    EXPECT_NEAR(box.get(f + "x"), 0.0, 1e-9);
+    EXPECT_NEAR(box.get(std::string("interaction.") + hand + ".moment.y"), 0.0, 1e-9);
+  }
+  EXPECT_LT(std::fabs(box.get("box.vz")), 1e-12);
+  EXPECT_NEAR(box.get("box.z"), 0.9 - box.get("box.sag"), 1e-12);
+  EXPECT_NEAR(box.get("box.sag"), 5.0 * 9.81 / (2 * 5000), 1e-15);
+  EXPECT_LT(std::fabs(box.get("energy.balance_error")), 1e-12);
+  EXPECT_NEAR(box.get("energy.spring"), 2 * 0.5 * 5000 * std::pow(box.get("box.sag"), 2), 1e-12);
+}
+
+TEST(BoxFmu, MassZeroGivesExactlyZeroWrenches) {
+  Box2 box;
+  ASSERT_EQ(box.set("box.mass", 0.0), fmi2OK) << box.log.all();
+  box.initialize();
+  ASSERT_EQ(box.set("lhand.vx", 0.5), fmi2OK);
+  box.steps(100);
+  ASSERT_EQ(box.set("rhand.x", 0.6), fmi2OK);
+  for (const char* hand : {"lhand", "rhand"})
+    for (const char* part : {"force", "moment"})
+      for (const char* axis : {"x", "y", "z"})
+        EXPECT_EQ(box.get(std::string("interaction.") + hand + "." + part + "." + axis), 0.0);
+}
+
+TEST(BoxFmu, AStateSetBackRepeatsTheStepsBitForBit) {
+  Box2 box;
+  box.initialize();
+  ASSERT_EQ(box.set("lhand.x", 0.31), fmi2OK);  // a step in one hand: the box rings
+  box.steps(50);
+  fmi2FMUstate state = nullptr;
+  ASSERT_EQ(fmi2GetFMUstate(box.c, &state), fmi2OK) << box.log.all();
+  const double t0 = box.t;
+  box.steps(100);
+  const std::vector<double> first = box.outputs();
+  ASSERT_EQ(fmi2SetFMUstate(box.c, state), fmi2OK) << box.log.all();
+  box.t = t0;
+  box.steps(100);
+  EXPECT_TRUE(same(box.outputs(), first));
+
+  // Serialized, deserialized (into another instance too), set: the same again.
+  size_t size = 0;
+  ASSERT_EQ(fmi2SerializedFMUstateSize(box.c, state, &size), fmi2OK);
+  std::vector<fmi2Byte> bytes(size);
+  ASSERT_EQ(fmi2SerializeFMUstate(box.c, state, bytes.data(), size), fmi2OK);
+  Box2 other;
+  fmi2FMUstate copy = nullptr;
+  ASSERT_EQ(fmi2DeSerializeFMUstate(other.c, bytes.data(), size, &copy), fmi2OK) << other.log.all();
+  ASSERT_EQ(fmi2SetFMUstate(other.c, copy), fmi2OK) << other.log.all();
+  other.t = t0;
+  other.steps(100);
+  EXPECT_TRUE(same(other.outputs(), first));
+  // A damaged copy is refused, and the instance keeps its state.
+  bytes[size / 2] ^= 0x10;
+  fmi2FMUstate damaged = nullptr;
+  EXPECT_EQ(fmi2DeSerializeFMUstate(other.c, bytes.data(), size, &damaged), fmi2Error);
+  EXPECT_NE(other.log.last().find("checksum"), std::string::npos) << other.log.last();
+  EXPECT_TRUE(same(other.outputs(), first));
+  fmi2FreeFMUstate(other.c, &copy);
+  fmi2FreeFMUstate(box.c, &state);
+}
+
+TEST(BoxFmu, BadValuesAreRefusedByNameAndValueAndChangeNothing) {
+  Box2 box;
+  box.initialize();
+  box.steps(10);
+  const std::vector<double> before = box.outputs();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(box.set("lhand.x", nan), fmi2Error);
+  EXPECT_NE(box.log.last().find("'lhand.x' = nan is not a finite number"), std::string::npos)
+      << box.log.last();
+  EXPECT_EQ(box.set("rhand.wz", -inf), fmi2Error);
+  EXPECT_NE(box.log.last().find("'rhand.wz' = -inf"), std::string::npos) << box.log.last();
+  EXPECT_EQ(box.set("lhand.z", 7.5), fmi2Error);
+  EXPECT_NE(box.log.last().find("'lhand.z' = 7.5 is out of its range [-1, 5]"), std::string::npos)
+      << box.log.last();
+  // Several at once: one bad value refuses them all.
+  const fmi2ValueReference refs[2] = {vr("lhand.x"), vr("lhand.y")};
+  const double values[2] = {0.35, 1e9};
+  EXPECT_EQ(fmi2SetReal(box.c, refs, 2, values), fmi2Error);
+  EXPECT_EQ(box.get("lhand.x"), 0.3);
+  // Fixed parameters only before the end of initialization; outputs never.
+  EXPECT_EQ(box.set("box.mass", 6.0), fmi2Error);
+  EXPECT_NE(box.log.last().find("fixed parameter"), std::string::npos) << box.log.last();
+  EXPECT_EQ(box.set("box.x", 1.0), fmi2Error);
+  EXPECT_NE(box.log.last().find("'box.x' is an output"), std::string::npos) << box.log.last();
+  // No variable of another type, no such reference.
+  const fmi2ValueReference mass = vr("box.mass");
+  int integer = 0;
+  EXPECT_EQ(fmi2GetInteger(box.c, &mass, 1, &integer), fmi2Error);
+  EXPECT_NE(box.log.last().find("'box.mass', a Real variable, not Integer"), std::string::npos);
+  const fmi2ValueReference unknown = 4000;
+  double x = 0;
+  EXPECT_EQ(fmi2GetReal(box.c, &unknown, 1, &x), fmi2Error);
+  EXPECT_TRUE(same(box.outputs(), before));
+  box.steps(1);  // and the instance goes on
+}
+
+TEST(BoxFmu, ParametersAreRangeChecked) {
+  Box2 box;
+  EXPECT_EQ(box.set("box.mass", -1.0), fmi2Error);
+  EXPECT_NE(box.log.last().find("'box.mass' = -1 is out of its range [0, 1e+02]"),
+            std::string::npos)
+      << box.log.last();
+  EXPECT_EQ(box.set("grip.stiffness", 0.0), fmi2Error);
+  EXPECT_NE(box.log.last().find("(0, 1e+06]"), std::string::npos) << box.log.last();
+  EXPECT_EQ(box.set("solver.max_substep", 1e-3), fmi2Error);
+  // A light box on stiff grips: its mode is faster than the substeps resolve.
+  ASSERT_EQ(box.set("box.mass", 0.01), fmi2OK);
+  ASSERT_EQ(fmi2SetupExperiment(box.c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
+  ASSERT_EQ(fmi2EnterInitializationMode(box.c), fmi2OK);
+  EXPECT_EQ(fmi2ExitInitializationMode(box.c), fmi2Error);
+  EXPECT_NE(box.log.last().find("solver.max_substep"), std::string::npos) << box.log.last();
+  // The instance is still in initialization mode: fixed, it initializes.
+  ASSERT_EQ(box.set("box.mass", 2.0), fmi2OK);
+  EXPECT_EQ(fmi2ExitInitializationMode(box.c), fmi2OK) << box.log.all();
+}
+
+TEST(BoxFmu, TheStateMachineRefusesOutOfOrderCalls) {
+  Box2 box;
+  EXPECT_EQ(fmi2DoStep(box.c, 0.0, 1e-3, fmi2True), fmi2Error);
+  EXPECT_NE(box.log.last().find("illegal call: fmi2DoStep"), std::string::npos);
+  double x = 0;
+  const fmi2ValueReference r = vr("box.x");
+  EXPECT_EQ(fmi2GetReal(box.c, &r, 1, &x), fmi2Error);
+  box.initialize();
+  EXPECT_EQ(fmi2DoStep(box.c, 0.5, 1e-3, fmi2True), fmi2Error);  // not the FMU's time
+  EXPECT_EQ(fmi2DoStep(box.c, 0.0, -1.0, fmi2True), fmi2Error);
+  box.steps(3);
+  EXPECT_EQ(fmi2Terminate(box.c), fmi2OK);
+  EXPECT_EQ(fmi2DoStep(box.c, box.t, 1e-3, fmi2True), fmi2Error);
+  EXPECT_EQ(fmi2Reset(box.c), fmi2OK);
+  box.t = 0;
+  box.initialize();
+  box.steps(2);
+}
+
+TEST(BoxFmu, AWrongGuidIsRefused) {
+  Log log;
+  fmi2CallbackFunctions callbacks{logger, nullptr, nullptr, nullptr, &log};
+  EXPECT_EQ(fmi2Instantiate("box", fmi2CoSimulation, "{nope}", "file:///tmp", &callbacks, fmi2False,
+                            fmi2False),
+            nullptr);
+  EXPECT_NE(log.last().find("GUID"), std::string::npos) << log.all();
+}
+
+void logger3(fmi3InstanceEnvironment env, fmi3Status status, fmi3String category,
+             fmi3String message) {
+  static_cast<Log*>(env)->messages.push_back(std::string(category) + " [" + std::to_string(status) +
+                                             "] " + message);
+}
+
+TEST(BoxFmu3, RunsAndRepeatsFromAState) {
+  Log log;
+  fmi3Instance c =
+      fmi3InstantiateCoSimulation("box3", vh::fmu::box::interfaceGuid().c_str(), "/tmp/", false,
+                                  false, false, false, nullptr, 0, &log, logger3, nullptr);
+  ASSERT_NE(c, nullptr) << log.all();
+  ASSERT_EQ(fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0), fmi3OK);
+  ASSERT_EQ(fmi3ExitInitializationMode(c), fmi3OK) << log.all();
+  const fmi3ValueReference force = vr("interaction.rhand.force.z");
+  const fmi3ValueReference time = vh::fmu::box::timeReference();
+  const fmi3ValueReference input = vr("rhand.vz");
+  const double up = 0.1;
+  ASSERT_EQ(fmi3SetFloat64(c, &input, 1, &up, 1), fmi3OK);
+  fmi3Boolean event = false, terminate = false, early = false;
+  double last = 0, t = 0;
+  const auto steps = [&](int n) {
+    for (int k = 0; k < n; ++k, t += 1e-3)
+      ASSERT_EQ(fmi3DoStep(c, t, 1e-3, true, &event, &terminate, &early, &last), fmi3OK);
+  };
+  steps(20);
+  fmi3FMUState state = nullptr;
+  ASSERT_EQ(fmi3GetFMUState(c, &state), fmi3OK);
+  const double t0 = t;
+  steps(30);
+  double first[2] = {0, 0};
+  const fmi3ValueReference both[2] = {force, time};
+  ASSERT_EQ(fmi3GetFloat64(c, both, 2, first, 2), fmi3OK) << log.all();
+  EXPECT_NEAR(first[1], 0.05, 1e-12);
+  ASSERT_EQ(fmi3SetFMUState(c, state), fmi3OK);
+  t = t0;
+  steps(30);
+  double again[2] = {0, 0};
+  ASSERT_EQ(fmi3GetFloat64(c, both, 2, again, 2), fmi3OK);
+  EXPECT_EQ(std::memcmp(first, again, sizeof first), 0);
+  EXPECT_EQ(fmi3GetFloat64(c, both, 2, again, 3), fmi3Error);  // nValues must be 2
+  const double nan = std::nan("");
+  EXPECT_EQ(fmi3SetFloat64(c, &input, 1, &nan, 1), fmi3Error);
+  EXPECT_NE(log.last().find("fmi3SetFloat64: 'rhand.vz' = nan"), std::string::npos) << log.last();
+  fmi3FreeFMUState(c, &state);
+  fmi3FreeInstance(c);
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(BoxModelDescription, TheCheckedInFilesAreWhatTheTableGives) {
+  EXPECT_EQ(fileText(VH_SOURCE_DIR "/modelDescription/box/modelDescription.xml"),
+            vh::fmu::box::modelDescriptionXml(2))
+      << "cmake --build build --target update_box_model_description";
+  EXPECT_EQ(fileText(VH_SOURCE_DIR "/modelDescription/box/modelDescription-fmi3.xml"),
+            vh::fmu::box::modelDescriptionXml(3))
+      << "cmake --build build --target update_box_model_description";
+}
+
+}  // namespace
+}  // namespace vh::test
