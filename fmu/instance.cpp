@@ -110,12 +110,6 @@ void Instance::startSimulationOver() {
   simulation_->setInputs(values_.inputs);
 }
 
-Status Instance::enterInitializationMode() {
-  if (!allowed(name(Call::kEnterInitializationMode), kInstantiated)) return Status::kError;
-  phase_ = kInitialization;
-  return Status::kOK;
-}
-
 Status Instance::exitInitializationMode() {
   if (!allowed(name(Call::kExitInitializationMode), kInitialization)) return Status::kError;
   try {
@@ -128,12 +122,6 @@ Status Instance::exitInitializationMode() {
   terminated_ = false;
   last_successful_time_ = time();
   log(Status::kOK, LogCategory::kEvents, "initialized at t = " + formatNumber(time()));
-  return Status::kOK;
-}
-
-Status Instance::terminate() {
-  if (!allowed(name(Call::kTerminate), kStepComplete | kStepFailed)) return Status::kError;
-  phase_ = kTerminated;
   return Status::kOK;
 }
 

@@ -25,14 +25,8 @@ Status BoxInstance::setupExperiment(bool tolerance_defined, double tolerance, do
   if (tolerance_defined)
     log(Status::kOK, LogCategory::kEvents,
         "tolerance = " + numberText(tolerance) +
-            " not used: fixed RK4 substeps (solver.max_substep) integrate the box");
+            " not used: RK4 substeps of at most solver.max_substep integrate the box");
   startExperiment(start_time, stop_time_defined, stop_time);
-  return Status::kOK;
-}
-
-Status BoxInstance::enterInitializationMode() {
-  if (!allowed(name(Call::kEnterInitializationMode), kInstantiated)) return Status::kError;
-  phase_ = kInitialization;
   return Status::kOK;
 }
 
@@ -45,8 +39,10 @@ vh::box::BoxSimulation BoxInstance::startedSimulation() const {
 Status BoxInstance::exitInitializationMode() {
   if (!allowed(name(Call::kExitInitializationMode), kInitialization)) return Status::kError;
   const std::string problem = vh::box::substepProblem(parametersOf(values_), handsOf(values_));
-  if (!problem.empty())
+  if (!problem.empty()) {
+    phase_ = kError;  // as the body: Reset or an FMU state from before brings it back
     return refuse(std::string(name(Call::kExitInitializationMode)) + ": " + problem);
+  }
   simulation_ = startedSimulation();
   phase_ = kStepComplete;
   terminated_ = false;
@@ -54,12 +50,6 @@ Status BoxInstance::exitInitializationMode() {
   log(Status::kOK, LogCategory::kEvents,
       "initialized at t = " + numberText(time()) + ": the box at rest in the hands, " +
           numberText(simulation_->sag()) + " m below them");
-  return Status::kOK;
-}
-
-Status BoxInstance::terminate() {
-  if (!allowed(name(Call::kTerminate), kStepComplete | kStepFailed)) return Status::kError;
-  phase_ = kTerminated;
   return Status::kOK;
 }
 

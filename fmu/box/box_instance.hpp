@@ -18,9 +18,7 @@ class BoxInstance final : public Component {
 
   Status setupExperiment(bool tolerance_defined, double tolerance, double start_time,
                          bool stop_time_defined, double stop_time) override;
-  Status enterInitializationMode() override;
   Status exitInitializationMode() override;
-  Status terminate() override;
   Status reset() override;
 
   Status getReal(const ValueReference vr[], size_t n, double value[], size_t n_values) override;

@@ -65,8 +65,9 @@ std::vector<BoxVariable> buildTable() {
     b.parameter(std::string("box.size.") + kAxes[i], "m", 0.01, false, 3.0, size[i],
                 std::string("Edge of the uniform cuboid along its ") + kAxes[i] +
                     " axis (its inertia: I_xx = m (b^2 + c^2) / 12 ...)");
-  b.parameter("grip.stiffness", "N/m", 0.0, true, 1e6, 5000.0,
-              "Stiffness of each grip spring between the hand point and the box's handle");
+  b.parameter("grip.stiffness", "N/m", 100.0, false, 1e6, 5000.0,
+              "Stiffness of each grip spring between the hand point and the box's handle (from "
+              "100 N/m: the box hangs m g / (2 k) below the hands, under 5 m)");
   b.parameter("grip.damping", "N.s/m", 0.0, false, 1e5, 50.0,
               "Damping of each grip between the hand's and the handle's velocities");
   b.parameter("grip.stiffness_rot", "N.m/rad", 0.0, false, 1e5, 50.0,
@@ -76,7 +77,7 @@ std::vector<BoxVariable> buildTable() {
               "velocities");
   b.parameter("solver.max_substep", "s", 1e-6, false, 2.5e-4, 2.5e-4,
               "Longest RK4 substep inside a communication step (each step is cut into equal "
-              "substeps no longer than this)");
+              "substeps no longer than this, shorter where the box's fastest mode needs it)");
   const double start_y[2] = {0.2, -0.2};
   for (int h = 0; h < 2; ++h) {
     const std::string hand = kHands[h], word = kHandWords[h];

@@ -87,6 +87,18 @@ Status Component::unsupported(const char* function, const char* why) {
   return refuse(std::string(function) + " is not supported: " + why);
 }
 
+Status Component::enterInitializationMode() {
+  if (!allowed(name(Call::kEnterInitializationMode), kInstantiated)) return Status::kError;
+  phase_ = kInitialization;
+  return Status::kOK;
+}
+
+Status Component::terminate() {
+  if (!allowed(name(Call::kTerminate), kStepComplete | kStepFailed)) return Status::kError;
+  phase_ = kTerminated;
+  return Status::kOK;
+}
+
 Status Component::setDebugLogging(bool logging_on, size_t count, const char* const categories[]) {
   if (!allowed(name(Call::kSetDebugLogging), kAnyLive)) return Status::kError;
   if (count == 0) {

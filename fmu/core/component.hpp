@@ -92,9 +92,7 @@ class Component {
   // The unit's part: initialization, values, stepping.
   virtual Status setupExperiment(bool tolerance_defined, double tolerance, double start_time,
                                  bool stop_time_defined, double stop_time) = 0;
-  virtual Status enterInitializationMode() = 0;
   virtual Status exitInitializationMode() = 0;
-  virtual Status terminate() = 0;
   virtual Status reset() = 0;
   // n_values counts the values (FMI 3.0's nValues: an array reference holds all its elements);
   // with scalars only (FMI 2.0) it is n. Boolean is int in FMI 2.0 and bool in FMI 3.0.
@@ -116,7 +114,9 @@ class Component {
                            size_t n_values) = 0;
   virtual Status doStep(double communication_point, double step_size) = 0;
 
-  // The shared part.
+  // The shared part: the state machine's plain transitions, logging, FMU states.
+  Status enterInitializationMode();
+  Status terminate();
   Status setDebugLogging(bool logging_on, size_t count, const char* const categories[]);
   Status getState(void** state);
   Status setState(void* state);

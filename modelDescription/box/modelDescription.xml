@@ -61,8 +61,8 @@
       <Real unit="m" min="0.01" max="3" start="0.3"/>
     </ScalarVariable>
     <!-- 5 -->
-    <ScalarVariable name="grip.stiffness" valueReference="4" description="Stiffness of each grip spring between the hand point and the box's handle (must be > 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" max="1e+06" start="5e+03"/>
+    <ScalarVariable name="grip.stiffness" valueReference="4" description="Stiffness of each grip spring between the hand point and the box's handle (from 100 N/m: the box hangs m g / (2 k) below the hands, under 5 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1e+02" max="1e+06" start="5e+03"/>
     </ScalarVariable>
     <!-- 6 -->
     <ScalarVariable name="grip.damping" valueReference="5" description="Damping of each grip between the hand's and the handle's velocities" causality="parameter" variability="fixed" initial="exact">
@@ -77,7 +77,7 @@
       <Real unit="N.m.s/rad" min="0" max="1e+04" start="1"/>
     </ScalarVariable>
     <!-- 9 -->
-    <ScalarVariable name="solver.max_substep" valueReference="8" description="Longest RK4 substep inside a communication step (each step is cut into equal substeps no longer than this)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.max_substep" valueReference="8" description="Longest RK4 substep inside a communication step (each step is cut into equal substeps no longer than this, shorter where the box's fastest mode needs it)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="1e-06" max="0.00025" start="0.00025"/>
     </ScalarVariable>
     <!-- 10 -->

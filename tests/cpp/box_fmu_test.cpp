@@ -209,17 +209,40 @@ TEST(BoxFmu, ParametersAreRangeChecked) {
             std::string::npos)
       << box.log.last();
   EXPECT_EQ(box.set("grip.stiffness", 0.0), fmi2Error);
-  EXPECT_NE(box.log.last().find("(0, 1e+06]"), std::string::npos) << box.log.last();
+  EXPECT_NE(box.log.last().find("'grip.stiffness' = 0 is out of its range [1e+02, 1e+06]"),
+            std::string::npos)
+      << box.log.last();
   EXPECT_EQ(box.set("solver.max_substep", 1e-3), fmi2Error);
-  // A light box on stiff grips: its mode is faster than the substeps resolve.
-  ASSERT_EQ(box.set("box.mass", 0.01), fmi2OK);
+  // A light small box on stiff grips: its modes are faster than the shortest substep resolves.
+  ASSERT_EQ(box.set("box.mass", 1e-3), fmi2OK);
+  ASSERT_EQ(box.set("grip.stiffness", 1e6), fmi2OK);
   ASSERT_EQ(fmi2SetupExperiment(box.c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
   ASSERT_EQ(fmi2EnterInitializationMode(box.c), fmi2OK);
   EXPECT_EQ(fmi2ExitInitializationMode(box.c), fmi2Error);
-  EXPECT_NE(box.log.last().find("solver.max_substep"), std::string::npos) << box.log.last();
-  // The instance is still in initialization mode: fixed, it initializes.
-  ASSERT_EQ(box.set("box.mass", 2.0), fmi2OK);
-  EXPECT_EQ(fmi2ExitInitializationMode(box.c), fmi2OK) << box.log.all();
+  EXPECT_NE(box.log.last().find("box.mass = 0.001 kg"), std::string::npos) << box.log.last();
+  EXPECT_NE(box.log.last().find("grip.stiffness = 1e+06"), std::string::npos) << box.log.last();
+  // As the body: the error state, left by Reset.
+  EXPECT_EQ(fmi2DoStep(box.c, 0.0, 1e-3, fmi2True), fmi2Error);
+  ASSERT_EQ(fmi2Reset(box.c), fmi2OK);
+  box.initialize();
+  box.steps(1);
+}
+
+TEST(BoxFmu, ALightBoxGetsShorterSubstepsAndFollowsTheHands) {
+  Box2 box;  // 0.1 kg, 5 cm cube: its turning modes need substeps far below 0.25 ms
+  ASSERT_EQ(box.set("box.mass", 0.1), fmi2OK);
+  for (const char* axis : {"box.size.x", "box.size.y", "box.size.z"})
+    ASSERT_EQ(box.set(axis, 0.05), fmi2OK);
+  box.initialize();
+  ASSERT_EQ(box.set("lhand.vz", 0.2), fmi2OK);
+  ASSERT_EQ(box.set("rhand.vz", 0.2), fmi2OK);
+  for (int k = 0; k < 300; ++k) {  // the hands' positions as the held velocity takes them
+    box.steps(1);
+    ASSERT_EQ(box.set("lhand.z", 0.9 + 0.2 * box.t), fmi2OK);
+    ASSERT_EQ(box.set("rhand.z", 0.9 + 0.2 * box.t), fmi2OK);
+  }
+  EXPECT_NEAR(box.get("box.vz"), 0.2, 1e-6);
+  EXPECT_LT(std::fabs(box.get("energy.balance_error")), 1e-9);
 }
 
 TEST(BoxFmu, TheStateMachineRefusesOutOfOrderCalls) {

@@ -188,11 +188,18 @@ TEST(BoxModel, TheSameInputsGiveTheSameBits) {
   EXPECT_EQ(std::memcmp(a.second.data(), b.second.data(), sizeof(double) * 3), 0);
 }
 
-TEST(BoxModel, SubstepsThatCannotResolveTheGripsAreNamed) {
+TEST(BoxModel, SubstepsFollowTheFastestModeAndTooFastOnesAreNamed) {
   BoxParameters p;
-  p.mass = 0.01;
+  EXPECT_EQ(substepFor(p, startHands()), p.max_substep);  // the defaults: 65 rad/s at most
+  p.mass = 0.1;
+  p.size = Eigen::Vector3d(0.05, 0.05, 0.05);
+  EXPECT_LT(substepFor(p, startHands()), 1e-5);
+  EXPECT_GE(substepFor(p, startHands()), kMinSubstep);
+  EXPECT_EQ(substepProblem(p, startHands()), "");
+  p.mass = 1e-3;
+  p.stiffness = 1e6;
   const std::string why = substepProblem(p, startHands());
-  EXPECT_NE(why.find("solver.max_substep"), std::string::npos) << why;
+  EXPECT_NE(why.find("box.mass = 0.001 kg"), std::string::npos) << why;
   EXPECT_EQ(substepProblem(BoxParameters(), startHands()), "");
 }
 

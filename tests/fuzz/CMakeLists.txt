@@ -17,7 +17,7 @@ add_executable(vh_fmi_fuzzer
   ${CMAKE_SOURCE_DIR}/fmu/fmi2/fmi2_functions.cpp)
 target_link_libraries(vh_fmi_fuzzer PRIVATE vh_fmu_interface ${CMAKE_DL_LIBS})
 # The oracle reads what the build generates: the packed FMU's modelDescription.xml.
-add_dependencies(vh_fmi_fuzzer VirtualHuman_fmu)
+add_dependencies(vh_fmi_fuzzer VirtualHuman_fmu Box_fmu)
 
 # The fixed-seed share CI runs (scripts/test.sh: ctest in both trees): sequences 1-2000 here,
 # 2001-2500 through the packed FMU's binary, 1-300 under ASan + UBSan (a sequence takes about
@@ -37,5 +37,12 @@ else()
     --binary ${fuzz_fmu}/binaries/linux64/VirtualHuman.so --seed 2001 --sequences 500
     --out ${CMAKE_CURRENT_BINARY_DIR}/out-product --replay "tests/fuzz/run --product")
   set_tests_properties(Fuzz.ProductBinary PROPERTIES PROCESSORS 2 TIMEOUT 300)
+  # The Box FMU's packed binary, by the same oracle (about 5 ms a sequence).
+  set(box_fmu ${CMAKE_BINARY_DIR}/fmu/box/Box_fmu)
+  add_test(NAME Fuzz.BoxBinary COMMAND vh_fmi_fuzzer
+    --model-description ${box_fmu}/modelDescription.xml --resources ${CMAKE_SOURCE_DIR}/model/urdf
+    --binary ${box_fmu}/binaries/linux64/Box.so --jobs 2 --seed 1 --sequences 1000
+    --out ${CMAKE_CURRENT_BINARY_DIR}/out-box --replay "tests/fuzz/run --box")
+  set_tests_properties(Fuzz.BoxBinary PROPERTIES PROCESSORS 2 TIMEOUT 300)
 endif()
 set_tests_properties(Fuzz.FixedSeeds PROPERTIES PROCESSORS 2 TIMEOUT 300)

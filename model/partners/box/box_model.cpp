@@ -36,10 +36,11 @@ Eigen::Matrix3d rotationOf(const Eigen::Vector3d& r) {
   return Eigen::AngleAxisd(angle, r / angle).toRotationMatrix();
 }
 
-std::string substepProblem(const BoxParameters& p, const Hands& hands) {
-  if (p.mass == 0.0) return "";
+double substepFor(const BoxParameters& p, const Hands& hands) {
+  if (p.mass == 0.0) return p.max_substep;
   // The fastest modes: the box bouncing on both grips, and turning on them (the springs' lever
-  // arms about the centre plus the rotational springs), against the smallest principal inertia.
+  // arms about the centre plus the rotational springs), against the smallest principal inertia;
+  // the damping rates likewise.
   const Eigen::Vector3d& s = p.size;
   const double i_min = p.mass *
                        std::min({s.y() * s.y() + s.z() * s.z(), s.x() * s.x() + s.z() * s.z(),
@@ -48,14 +49,23 @@ std::string substepProblem(const BoxParameters& p, const Hands& hands) {
   const double arm2 = 0.25 * (hands[0].position - hands[1].position).squaredNorm();
   const double omega = std::sqrt(std::max(
       2.0 * p.stiffness / p.mass, (2.0 * p.stiffness_rot + 2.0 * p.stiffness * arm2) / i_min));
-  const double rate = std::max(2.0 * p.damping / p.mass, 2.0 * p.damping_rot / i_min);
-  const double h = p.max_substep;
+  const double rate =
+      std::max(2.0 * p.damping / p.mass, (2.0 * p.damping_rot + 2.0 * p.damping * arm2) / i_min);
   // RK4 is stable up to |lambda h| ~ 2.8; a tenth of that keeps the energy error small.
-  if (omega * h <= 0.3 && rate * h <= 0.3) return "";
+  return std::min(p.max_substep, kSubstepResolution / std::max(omega, rate));
+}
+
+std::string substepProblem(const BoxParameters& p, const Hands& hands) {
+  const double h = substepFor(p, hands);
+  if (h >= kMinSubstep) return "";
   std::ostringstream why;
-  why << "the box's fastest mode (" << omega << " rad/s, damping rate " << rate
-      << " 1/s from box.mass, box.size and the grip parameters) needs substeps below "
-      << 0.3 / std::max(omega, rate) << " s; solver.max_substep is " << h;
+  why << "box.mass = " << p.mass << " kg with box.size = (" << p.size.x() << ", " << p.size.y()
+      << ", " << p.size.z() << ") m and the grips (grip.stiffness = " << p.stiffness
+      << " N/m, grip.damping = " << p.damping << " N.s/m, grip.stiffness_rot = " << p.stiffness_rot
+      << " N.m/rad, grip.damping_rot = " << p.damping_rot
+      << " N.m.s/rad) has modes so fast that RK4 would need substeps of " << h
+      << " s, below the shortest this FMU takes (" << kMinSubstep
+      << " s): a heavier or larger box, or softer grips";
   return why.str();
 }
 
@@ -187,7 +197,8 @@ void BoxSimulation::advance(double dt, const Hands& hands) {
     const Eigen::Matrix3d R = rotation();
     jump_work_ += springEnergy(position_, R, now_p, now_R) -
                   springEnergy(position_, R, hand_end_position_, hand_end_rotation_);
-    const int n = std::max(1, static_cast<int>(std::ceil(dt / parameters_.max_substep - 1e-9)));
+    const double longest = std::max(kMinSubstep, substepFor(parameters_, hands));
+    const int n = std::max(1, static_cast<int>(std::ceil(dt / longest - 1e-9)));
     const double h = dt / n;
     State x = pack();
     for (int k = 0; k < n; ++k) {

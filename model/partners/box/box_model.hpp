@@ -19,8 +19,9 @@
 // extrapolation, the spring energy jumps; the jump is counted as input jump work (zero when the
 // inputs continue the held velocities), so that the balance closes in every case.
 //
-// Integration: classic RK4 with substeps of at most max_substep (deterministic: same inputs, same
-// bits); the quaternion is normalized after each substep.
+// Integration: classic RK4 with equal substeps of at most max_substep, shorter if the box's
+// fastest mode needs it (substepFor; deterministic: same inputs, same bits); the quaternion is
+// normalized after each substep.
 #pragma once
 
 #include <array>
@@ -66,8 +67,12 @@ struct BoxEnergies {
 Eigen::Vector3d rotationVector(const Eigen::Matrix3d& R);
 Eigen::Matrix3d rotationOf(const Eigen::Vector3d& r);
 
-// Whether RK4 with these substeps resolves the box's fastest mode; empty if so, else why not.
-// Mass 0 (no box) always passes.
+// The RK4 substep for these parameters and hands: max_substep, or shorter if the box's fastest
+// mode (or damping rate) lambda needs it, so that lambda h <= kSubstepResolution. Never below
+// kMinSubstep when stepping; substepProblem says why (naming the parameters) if it would have
+// to be, empty if not. Mass 0 (no box) always passes.
+inline constexpr double kSubstepResolution = 0.3, kMinSubstep = 1e-6;
+double substepFor(const BoxParameters& parameters, const Hands& hands);
 std::string substepProblem(const BoxParameters& parameters, const Hands& hands);
 
 class BoxSimulation {
