@@ -150,6 +150,41 @@ TEST(BoxModel, TheBalanceClosesUnderShakingHands) {
             1e-14);
 }
 
+// The defaults' reason: coupled at a 1 ms communication step to two 0.5 kg hands (each on the
+// body's hand gains, 400 N/m and 40 N.s/m, with its weight and half the box's fed forward), the
+// box and the hands exchange held wrench and held pose (a Jacobi master) and a push rings down.
+TEST(BoxModel, CoupledToHalfKilogramHandsAtOneMillisecondAPushRingsDown) {
+  const BoxParameters p;
+  const double hand_mass = 0.5, kp = 400.0, kd = 40.0;
+  Hands hands = startHands();
+  const Hands rest = hands;
+  BoxSimulation box(p);
+  box.initialize(hands);
+  hands[0].velocity = Eigen::Vector3d(0.2, 0.0, -0.1);  // the push: the left hand moves off
+  double speed_early = 0, speed_late = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const std::array<Wrench, 2> on_hand = {box.wrenchOnHand(0, hands), box.wrenchOnHand(1, hands)};
+    box.advance(kStep, hands);     // the box with the hands held
+    for (int i = 0; i < 2; ++i) {  // the hands with the box's wrench held: 10 substeps
+      HandInput& h = hands[i];
+      for (int n = 0; n < 10; ++n) {
+        const Eigen::Vector3d force =
+            on_hand[i].force + kp * (rest[i].position - h.position) - kd * h.velocity +
+            (hand_mass + p.mass / 2) * p.gravity * Eigen::Vector3d::UnitZ() -
+            hand_mass * p.gravity * Eigen::Vector3d::UnitZ();
+        h.velocity += kStep / 10 * force / hand_mass;
+        h.position += kStep / 10 * h.velocity;
+      }
+    }
+    const double speed = box.velocity().norm() + hands[0].velocity.norm();
+    if (k < 100) speed_early = std::max(speed_early, speed);
+    if (k >= 3000) speed_late = std::max(speed_late, speed);
+  }
+  EXPECT_GT(speed_early, 0.1);
+  EXPECT_LT(speed_late, 1e-6 * speed_early);  // what we get: 0.19 m/s, 3 s later 1e-10 m/s
+  EXPECT_LT((hands[0].position - rest[0].position).norm(), 1e-6);
+}
+
 TEST(BoxModel, MassZeroIsNoBox) {
   BoxParameters p;
   p.mass = 0.0;
