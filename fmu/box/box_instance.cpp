@@ -153,7 +153,8 @@ Status BoxInstance::setReal(const ValueReference vr[], size_t n, const double va
                      : v->kind == Kind::kCalculatedParameter ? "a calculated parameter"
                                                              : "an output") +
                     " and cannot be set");
-    if (v->kind == Kind::kParameter && !(phase_ & (kInstantiated | kInitialization)))
+    if (v->kind == Kind::kParameter && v->variability == Fixedness::kFixed &&
+        !(phase_ & (kInstantiated | kInitialization)))
       return refuse(what + " refused: '" + v->name +
                     "' is a fixed parameter: it can only be set before " +
                     name(Call::kExitInitializationMode));
@@ -161,6 +162,7 @@ Status BoxInstance::setReal(const ValueReference vr[], size_t n, const double va
     if (!acceptable(*v, value[i])) return refuse(what + " is out of its range " + rangeText(*v));
   }
   for (size_t i = 0; i < n; ++i) values_[vr[i]] = value[i];
+  if (simulation_) simulation_->setDamping(values_[kDamping], values_[kDampingRot]);
   return Status::kOK;
 }
 
@@ -168,6 +170,18 @@ Status BoxInstance::doStep(double communication_point, double step_size) {
   double end = 0.0;
   const Status checked = checkStep(communication_point, step_size, &end);
   if (checked != Status::kOK) return checked;
+  // A damping tuned up or hands set far apart since initialization may make the box's modes too
+  // fast for the shortest substep: the step is not taken (as a failed integration of the body).
+  const std::string problem = vh::box::substepProblem(parametersOf(values_), handsOf(values_));
+  if (!problem.empty()) {
+    phase_ = kStepFailed;
+    terminated_ = true;
+    log(Status::kDiscard, LogCategory::kWarning,
+        std::string(name(Call::kDoStep)) + ": at t = " + numberText(time()) + ", " + problem +
+            "; the step is discarded and the FMU cannot continue: the results up to t = " +
+            numberText(time()) + " stand");
+    return Status::kDiscard;
+  }
   // The simulation's clock starts at 0 at startTime.
   const double dt = (end - start_time_) - simulation_->time();
   if (dt > 0.0) simulation_->advance(dt, handsOf(values_));

@@ -69,12 +69,15 @@ std::vector<BoxVariable> buildTable() {
               "Stiffness of each grip spring between the hand point and the box's handle (from "
               "100 N/m: the box hangs m g / (2 k) below the hands, under 5 m)");
   b.parameter("grip.damping", "N.s/m", 0.0, false, 1e5, 50.0,
-              "Damping of each grip between the hand's and the handle's velocities");
+              "Damping of each grip between the hand's and the handle's velocities (tunable: "
+              "it stores no energy)");
+  b.table.back().variability = Fixedness::kTunable;
   b.parameter("grip.stiffness_rot", "N.m/rad", 0.0, false, 1e5, 50.0,
               "Rotational stiffness of each grip: moment k_rot log(R_hand R_rest^T R_box^T)");
   b.parameter("grip.damping_rot", "N.m.s/rad", 0.0, false, 1e4, 1.0,
               "Rotational damping of each grip between the hand's and the box's angular "
-              "velocities");
+              "velocities (tunable: it stores no energy)");
+  b.table.back().variability = Fixedness::kTunable;
   b.parameter("solver.max_substep", "s", 1e-6, false, 2.5e-4, 2.5e-4,
               "Longest RK4 substep inside a communication step (each step is cut into equal "
               "substeps no longer than this, shorter where the box's fastest mode needs it)");

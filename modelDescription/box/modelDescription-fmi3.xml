@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Box"
-  instantiationToken="{83797cd0-ddc0-4804-501f-20a969ff707d}"
+  instantiationToken="{aa847ec2-fd60-3624-a547-295fb9258365}"
   description="A rigid box (uniform cuboid, 6 DoF, under gravity) carried in both hands of the virtual human: two grip spring-dampers between the hand frames and the box's handles; it starts at rest in the hands. Connect by name to VirtualHuman's hand outputs and interaction inputs"
   version="0.1.0"
   generationTool="VirtualHuman 0.1.0 (fmu/box/box_variables.cpp)"
@@ -53,9 +53,9 @@
     <Float64 name="box.size.y" valueReference="2" description="Edge of the uniform cuboid along its y axis (its inertia: I_xx = m (b^2 + c^2) / 12 ...)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.01" max="3" start="0.4"/>
     <Float64 name="box.size.z" valueReference="3" description="Edge of the uniform cuboid along its z axis (its inertia: I_xx = m (b^2 + c^2) / 12 ...)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.01" max="3" start="0.3"/>
     <Float64 name="grip.stiffness" valueReference="4" description="Stiffness of each grip spring between the hand point and the box's handle (from 100 N/m: the box hangs m g / (2 k) below the hands, under 5 m)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="1e+02" max="1e+06" start="5e+03"/>
-    <Float64 name="grip.damping" valueReference="5" description="Damping of each grip between the hand's and the handle's velocities" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" max="1e+05" start="5e+01"/>
+    <Float64 name="grip.damping" valueReference="5" description="Damping of each grip between the hand's and the handle's velocities (tunable: it stores no energy)" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" max="1e+05" start="5e+01"/>
     <Float64 name="grip.stiffness_rot" valueReference="6" description="Rotational stiffness of each grip: moment k_rot log(R_hand R_rest^T R_box^T)" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" min="0" max="1e+05" start="5e+01"/>
-    <Float64 name="grip.damping_rot" valueReference="7" description="Rotational damping of each grip between the hand's and the box's angular velocities" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" min="0" max="1e+04" start="1"/>
+    <Float64 name="grip.damping_rot" valueReference="7" description="Rotational damping of each grip between the hand's and the box's angular velocities (tunable: it stores no energy)" causality="parameter" variability="tunable" initial="exact" unit="N.m.s/rad" min="0" max="1e+04" start="1"/>
     <Float64 name="solver.max_substep" valueReference="8" description="Longest RK4 substep inside a communication step (each step is cut into equal substeps no longer than this, shorter where the box's fastest mode needs it)" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-06" max="0.00025" start="0.00025"/>
     <Float64 name="lhand.x" valueReference="9" description="Position of the left hand frame's origin (world x), held over the step" causality="input" variability="continuous" unit="m" min="-1e+01" max="1e+01" start="0.3"/>
     <Float64 name="lhand.y" valueReference="10" description="Position of the left hand frame's origin (world y), held over the step" causality="input" variability="continuous" unit="m" min="-1e+01" max="1e+01" start="0.2"/>

@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Box"
-  guid="{83797cd0-ddc0-4804-501f-20a969ff707d}"
+  guid="{aa847ec2-fd60-3624-a547-295fb9258365}"
   description="A rigid box (uniform cuboid, 6 DoF, under gravity) carried in both hands of the virtual human: two grip spring-dampers between the hand frames and the box's handles; it starts at rest in the hands. Connect by name to VirtualHuman's hand outputs and interaction inputs"
   version="0.1.0"
   generationTool="VirtualHuman 0.1.0 (fmu/box/box_variables.cpp)"
@@ -65,7 +65,7 @@
       <Real unit="N/m" min="1e+02" max="1e+06" start="5e+03"/>
     </ScalarVariable>
     <!-- 6 -->
-    <ScalarVariable name="grip.damping" valueReference="5" description="Damping of each grip between the hand's and the handle's velocities" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="grip.damping" valueReference="5" description="Damping of each grip between the hand's and the handle's velocities (tunable: it stores no energy)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0" max="1e+05" start="5e+01"/>
     </ScalarVariable>
     <!-- 7 -->
@@ -73,7 +73,7 @@
       <Real unit="N.m/rad" min="0" max="1e+05" start="5e+01"/>
     </ScalarVariable>
     <!-- 8 -->
-    <ScalarVariable name="grip.damping_rot" valueReference="7" description="Rotational damping of each grip between the hand's and the box's angular velocities" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="grip.damping_rot" valueReference="7" description="Rotational damping of each grip between the hand's and the box's angular velocities (tunable: it stores no energy)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m.s/rad" min="0" max="1e+04" start="1"/>
     </ScalarVariable>
     <!-- 9 -->

@@ -185,6 +185,10 @@ TEST(BoxFmu, BadValuesAreRefusedByNameAndValueAndChangeNothing) {
   const double values[2] = {0.35, 1e9};
   EXPECT_EQ(fmi2SetReal(box.c, refs, 2, values), fmi2Error);
   EXPECT_EQ(box.get("lhand.x"), 0.3);
+  // The grips' damping is tunable (it stores no energy), between steps too.
+  EXPECT_EQ(box.set("grip.damping", 80.0), fmi2OK) << box.log.all();
+  EXPECT_EQ(box.get("grip.damping"), 80.0);
+  EXPECT_EQ(box.set("grip.damping", 50.0), fmi2OK);
   // Fixed parameters only before the end of initialization; outputs never.
   EXPECT_EQ(box.set("box.mass", 6.0), fmi2Error);
   EXPECT_NE(box.log.last().find("fixed parameter"), std::string::npos) << box.log.last();
@@ -243,6 +247,33 @@ TEST(BoxFmu, ALightBoxGetsShorterSubstepsAndFollowsTheHands) {
   }
   EXPECT_NEAR(box.get("box.vz"), 0.2, 1e-6);
   EXPECT_LT(std::fabs(box.get("energy.balance_error")), 1e-9);
+}
+
+TEST(BoxFmu, TheDampingTunedMidRunKeepsTheBalance) {
+  Box2 box;
+  box.initialize();
+  ASSERT_EQ(box.set("lhand.x", 0.32), fmi2OK);  // a step in one hand: the box rings
+  box.steps(100);
+  ASSERT_EQ(box.set("grip.damping", 5.0), fmi2OK);
+  ASSERT_EQ(box.set("grip.damping_rot", 0.1), fmi2OK);
+  box.steps(100);
+  ASSERT_EQ(box.set("grip.damping", 500.0), fmi2OK);
+  box.steps(300);
+  EXPECT_NEAR(box.get("energy.input_jump_work"), 0.5 * 5000 * 0.02 * 0.02, 1e-12);
+  EXPECT_GT(box.get("energy.dissipated"), 0.5);
+  // What we get: 8e-9 J of the 1 J the step put in (RK4's error with the damper at 500 N.s/m).
+  EXPECT_LT(std::fabs(box.get("energy.balance_error")), 1e-7);
+  // A damping rate the shortest substep cannot resolve (accepted: it is in its range) discards
+  // the next step, naming it, as a failed integration: the results so far stand.
+  ASSERT_EQ(box.set("grip.damping", 1e5), fmi2OK);
+  ASSERT_EQ(box.set("grip.damping_rot", 1e4), fmi2OK);
+  const double before = box.get("box.x");
+  EXPECT_EQ(fmi2DoStep(box.c, box.t, 1e-3, fmi2True), fmi2Discard);
+  EXPECT_NE(box.log.last().find("grip.damping_rot = 10000"), std::string::npos) << box.log.last();
+  fmi2Boolean terminated = fmi2False;
+  EXPECT_EQ(fmi2GetBooleanStatus(box.c, fmi2Terminated, &terminated), fmi2OK);
+  EXPECT_EQ(terminated, fmi2True);
+  EXPECT_EQ(box.get("box.x"), before);
 }
 
 TEST(BoxFmu, TheStateMachineRefusesOutOfOrderCalls) {

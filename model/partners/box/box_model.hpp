@@ -88,6 +88,12 @@ class BoxSimulation {
   // From time() by dt > 0 with the hands held at `hands` (their pose at time()).
   void advance(double dt, const Hands& hands);
 
+  // The grips' damping from now on (it stores no energy: the balance holds across the change).
+  void setDamping(double damping, double damping_rot) {
+    parameters_.damping = damping;
+    parameters_.damping_rot = damping_rot;
+  }
+
   // The grip wrench ON hand i at the hand point, for the hands' current inputs.
   Wrench wrenchOnHand(int i, const Hands& hands) const;
   BoxEnergies energies(const Hands& hands) const;
