@@ -133,3 +133,56 @@ def test_only_fmi_symbols_exported_and_only_glibc_needed(box_fmu, tmp_path):
     needed = set(re.findall(r"\(NEEDED\)\s+Shared library: \[([^\]]+)\]", dynamic))
     assert needed <= {"libc.so.6", "libm.so.6", "ld-linux-x86-64.so.2", "libdl.so.2",
                       "libpthread.so.0"}, needed
+
+
+def test_coupled_by_name_to_half_kilogram_hands_a_push_rings_down(build_dir, tmp_path):
+    """A Jacobi master at 1 ms couples Box.fmu to two 0.5 kg point hands (the body's hand gains,
+    400 N/m and 40 N.s/m, with their weight and half the box's fed forward) by the names the body
+    uses: the hands' lhand.* / rhand.* drive the box, its interaction.*.force.* push the hands.
+    Held, the box stays put; pushed, it rings down; the signs are those of a coupled run."""
+    import fmpy
+    from fmpy.fmi2 import FMU2Slave
+
+    fmu = _built(build_dir, "Box.fmu")
+    md = fmpy.read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmpy.extract(str(fmu), str(tmp_path))
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=str(tmp_path),
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="box")
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    g, m_box, m_hand, kp, kd, h = 9.81, 5.0, 0.5, 400.0, 40.0, 1e-3
+    rest = {"lhand": np.array([0.3, 0.2, 0.9]), "rhand": np.array([0.3, -0.2, 0.9])}
+    p = {k: v.copy() for k, v in rest.items()}
+    v = {k: np.zeros(3) for k in rest}
+    v["lhand"][0] = 0.2  # the push
+    speeds = []
+    for k in range(3000):
+        for hand in rest:  # the hands' outputs to the box's inputs of the same names
+            slave.setReal([vr[f"{hand}.{a}"] for a in "xyz"], list(p[hand]))
+            slave.setReal([vr[f"{hand}.v{a}"] for a in "xyz"], list(v[hand]))
+        force = {hand: np.array(slave.getReal([vr[f"interaction.{hand}.force.{a}"] for a in "xyz"]))
+                 for hand in rest}
+        slave.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+        for hand in rest:  # the hands with the box's wrench held
+            for _ in range(10):
+                f = force[hand] + kp * (rest[hand] - p[hand]) - kd * v[hand]
+                f[2] += m_box / 2 * g  # the feedforward of half the box's weight
+                v[hand] = v[hand] + h / 10 * f / m_hand
+                p[hand] = p[hand] + h / 10 * v[hand]
+        speeds.append(np.linalg.norm(slave.getReal([vr[f"box.v{a}"] for a in "xyz"])))
+        if k == 0:
+            # at the start the grips carry half the weight each: on the hands, downwards
+            assert abs(force["lhand"][2] + m_box * g / 2) < 1e-9
+            assert abs(force["rhand"][2] + m_box * g / 2) < 1e-9
+    balance = slave.getReal([vr["energy.balance_error"]])[0]
+    slave.terminate()
+    slave.freeInstance()
+    assert max(speeds[:100]) > 5e-3  # what we get: 0.014 m/s
+    # the slowest mode is the hands' own (400 N/m on 3 kg, damping ratio 0.58): 3 s later the box
+    # moves at about 1e-8 of its speed after the push
+    assert max(speeds[-100:]) < 1e-6 * max(speeds[:100])
+    assert np.linalg.norm(p["lhand"] - rest["lhand"]) < 1e-6
+    assert abs(balance) < 1e-8
