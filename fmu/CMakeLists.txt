@@ -6,8 +6,17 @@ add_library(vh_fmu_core STATIC core/component.cpp)
 target_include_directories(vh_fmu_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vh_fmu_core PUBLIC vh_snapshot)
 
-add_library(vh_fmu_interface STATIC variable_table.cpp model_description_fmi3.cpp instance.cpp
-  instance_values.cpp body_component.cpp)
+# The table is built area by area (variables/, one file each; variables/areas.hpp says the order).
+add_library(vh_fmu_interface STATIC variable_table.cpp
+  variables/table_builder.cpp
+  variables/task_parameters.cpp variables/levels.cpp variables/plant_parameters.cpp
+  variables/run_parameters.cpp variables/body_parameters.cpp
+  variables/target_inputs.cpp
+  variables/task_outputs.cpp variables/energy_outputs.cpp variables/constraint_outputs.cpp
+  variables/qp_outputs.cpp variables/state_outputs.cpp variables/contact_outputs.cpp
+  variables/status_outputs.cpp variables/interaction_ports.cpp
+  model_description_parts.cpp model_description_fmi2.cpp model_description_fmi3.cpp
+  instance.cpp instance_values.cpp body_component.cpp)
 target_include_directories(vh_fmu_interface PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vh_fmu_interface PUBLIC vh_model vh_fmu_core)
 target_compile_definitions(vh_fmu_interface PRIVATE VH_VERSION="${PROJECT_VERSION}")

@@ -13,6 +13,8 @@ add_executable(vh_unit_tests
   closed_loop_state_test.cpp
   paper_reference_test.cpp
   extended_bound_test.cpp
+  interaction_test.cpp
+  external_work_bound_test.cpp
 )
 target_link_libraries(vh_unit_tests PRIVATE vh_model vh_solver GTest::gtest_main)
 target_compile_definitions(vh_unit_tests PRIVATE VH_DEFAULT_URDF="${VH_URDF}"
@@ -49,7 +51,8 @@ if(NOT VH_SANITIZE)
       ${CMAKE_BINARY_DIR}/fmu/fmi3/VirtualHuman/modelDescription.xml)
 endif()
 
-# The paper's two-level results before issue 15's levels (tests/data/), see paper_reference.hpp.
+# The paper's two-level results from before the orientation targets and priority levels were
+# added (tests/data/), see paper_reference.hpp.
 add_executable(vh_write_paper_reference write_paper_reference.cpp)
 target_link_libraries(vh_write_paper_reference PRIVATE vh_model vh_solver GTest::gtest)
 target_compile_definitions(vh_write_paper_reference PRIVATE VH_DEFAULT_URDF="${VH_URDF}")

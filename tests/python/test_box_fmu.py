@@ -135,22 +135,28 @@ def test_only_fmi_symbols_exported_and_only_glibc_needed(box_fmu, tmp_path):
                       "libpthread.so.0"}, needed
 
 
+def _slave(fmu, directory, name):
+    """An FMU2Slave of that FMU, extracted into directory, instantiated and set up at t = 0; and
+    its variables by name: (value reference, causality, type)."""
+    import fmpy
+    from fmpy.fmi2 import FMU2Slave
+
+    md = fmpy.read_model_description(str(fmu))
+    fmpy.extract(str(fmu), str(directory))
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=str(directory),
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    return slave, {v.name: (v.valueReference, v.causality, v.type) for v in md.modelVariables}
+
+
 def test_coupled_by_name_to_half_kilogram_hands_a_push_rings_down(build_dir, tmp_path):
     """A Jacobi master at 1 ms couples Box.fmu to two 0.5 kg point hands (the body's hand gains,
     400 N/m and 40 N.s/m, with their weight and half the box's fed forward) by the names the body
     uses: the hands' lhand.* / rhand.* drive the box, its interaction.*.force.* push the hands.
     Held, the box stays put; pushed, it rings down; the signs are those of a coupled run."""
-    import fmpy
-    from fmpy.fmi2 import FMU2Slave
-
-    fmu = _built(build_dir, "Box.fmu")
-    md = fmpy.read_model_description(str(fmu))
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    fmpy.extract(str(fmu), str(tmp_path))
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=str(tmp_path),
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="box")
-    slave.instantiate()
-    slave.setupExperiment(startTime=0.0)
+    slave, variables = _slave(_built(build_dir, "Box.fmu"), tmp_path, "box")
+    vr = {name: v[0] for name, v in variables.items()}
     slave.enterInitializationMode()
     slave.exitInitializationMode()
     g, m_box, m_hand, kp, kd, h = 9.81, 5.0, 0.5, 400.0, 40.0, 1e-3
@@ -186,3 +192,117 @@ def test_coupled_by_name_to_half_kilogram_hands_a_push_rings_down(build_dir, tmp
     assert max(speeds[-100:]) < 1e-6 * max(speeds[:100])
     assert np.linalg.norm(p["lhand"] - rest["lhand"]) < 1e-6
     assert abs(balance) < 1e-8
+
+
+# --------------------------------------------------------------------------------------------
+# The body and the box coupled by name
+
+
+class _Coupled:
+    """VirtualHuman.fmu and Box.fmu, each through fmpy's FMU2Slave, coupled by name by a Jacobi
+    master: every output of one that is an input of the other (the body's lhand.* / rhand.*, the
+    box's interaction.*) is copied at every communication point, then both step."""
+
+    def __init__(self, body_fmu, box_fmu, tmp_path, box_start=None, body_start=None):
+        self.slaves, self.vr = [], []
+        for name, fmu in (("body", body_fmu), ("box", box_fmu)):
+            slave, variables = _slave(fmu, tmp_path / name, name)
+            self.slaves.append(slave)
+            self.vr.append(variables)
+        body, box = self.vr
+        self.to_box = [(body[n][0], box[n][0]) for n in box
+                       if box[n][1] == "input" and n in body and body[n][1] == "output"]
+        self.to_body = [(box[n][0], body[n][0]) for n in body
+                        if body[n][1] == "input" and n in box and box[n][1] == "output"]
+        for slave, vr, start in zip(self.slaves, self.vr, (body_start or {}, box_start or {})):
+            for name, value in start.items():
+                if vr[name][2] == "Boolean":
+                    slave.setBoolean([vr[name][0]], [value])
+                else:
+                    slave.setReal([vr[name][0]], [value])
+        # The body first: the box starts at rest in the body's hands as they stand.
+        self.slaves[0].enterInitializationMode()
+        self.slaves[0].exitInitializationMode()
+        self.slaves[1].enterInitializationMode()
+        self.exchange(to_body=False)
+        self.slaves[1].exitInitializationMode()
+        self.time = 0.0
+
+    def exchange(self, to_body=True):
+        body, box = self.slaves
+        if to_body:
+            values = box.getReal([a for a, _ in self.to_body])  # the box's, with its old inputs
+        box.setReal([b for _, b in self.to_box], body.getReal([a for a, _ in self.to_box]))
+        if to_body:
+            body.setReal([b for _, b in self.to_body], values)
+
+    def step(self, h):
+        self.exchange()
+        for slave in self.slaves:
+            slave.doStep(currentCommunicationPoint=self.time, communicationStepSize=h)
+        self.time += h
+
+    def get(self, unit, name):
+        return self.slaves[unit].getReal([self.vr[unit][name][0]])[0]
+
+    def free(self):
+        for slave in self.slaves:
+            slave.terminate()
+            slave.freeInstance()
+
+
+def _carry(fmu_file, box_fmu, tmp_path, seconds):
+    run = _Coupled(fmu_file, box_fmu, tmp_path, body_start={"interaction.feedforward": True})
+    assert len(run.to_box) == 24 and len(run.to_body) == 12
+    assert abs(run.get(1, "interaction.lhand.force.z") + 5.0 * 9.81 / 2) < 1e-9
+    z0, speed = run.get(1, "box.z"), 0.0
+    for _ in range(int(round(seconds / 1e-3))):  # at 1 ms
+        run.step(1e-3)
+        speed = max(speed, abs(run.get(1, "box.vz")))
+    result = {"speed": speed, "sag": z0 - run.get(1, "box.z"),
+              "body_port": run.get(0, "energy.port_work"),
+              "box_port": run.get(1, "energy.port_work"),
+              "balance": run.get(1, "energy.balance_error"),
+              "fallen": run.slaves[0].getBoolean([run.vr[0]["status.fallen"][0]])[0]}
+    run.free()
+    return result
+
+
+def test_body_and_box_couple_by_name_and_the_body_holds_the_box(fmu_file, build_dir, tmp_path):
+    r = _carry(fmu_file, _built(build_dir, "Box.fmu"), tmp_path, 0.5)
+    assert not r["fallen"]
+    # No start transient: what we get is 4e-4 m/s at 0.5 s, 8e-6 m of sag.
+    assert r["speed"] < 2e-3 and abs(r["sag"]) < 1e-3, r
+    assert abs(r["balance"]) < 1e-9, r
+    # What the grips did on the hands is what the hands did on the box, but for the held values'
+    # lag within a step (what we get: -0.0046 J and +0.0052 J).
+    assert abs(r["body_port"] + r["box_port"]) < 0.2 * abs(r["box_port"]) + 1e-4, r
+
+
+@pytest.mark.xfail(strict=True, reason="coupled at 1 ms with interaction.feedforward, a ~7 Hz "
+                   "bounce of the box grows over seconds to a limit cycle of 0.1-0.2 m/s, for any "
+                   "grip stiffness from 500 to 20000 N/m; the body alone under the same constant "
+                   "load settles: the body's controller, which feeds the held wrench forward once "
+                   "a 10 ms period, pumps the box's bounce")
+def test_body_holds_the_box_for_4_s(fmu_file, build_dir, tmp_path):
+    r = _carry(fmu_file, _built(build_dir, "Box.fmu"), tmp_path, 4.0)
+    assert r["speed"] < 1e-2, r
+
+
+def test_no_box_couples_to_the_run_without_one(fmu_file, build_dir, tmp_path):
+    box_fmu = _built(build_dir, "Box.fmu")
+    run = _Coupled(fmu_file, box_fmu, tmp_path, box_start={"box.mass": 0.0})
+    alone, _ = _slave(fmu_file, tmp_path / "alone", "alone")
+    alone.enterInitializationMode()
+    alone.exitInitializationMode()
+    watched = [run.vr[0][n][0] for n in ("com.x", "com.y", "com.z", "lhand.x", "rhand.vz")]
+    for k in range(100):
+        run.step(1e-3)
+        alone.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+    coupled, single = run.slaves[0].getReal(watched), alone.getReal(watched)
+    wrench = run.slaves[1].getReal([a for a, _ in run.to_body])
+    run.free()
+    alone.terminate()
+    alone.freeInstance()
+    assert wrench == [0.0] * len(wrench)
+    assert coupled == single  # bit for bit
