@@ -2,7 +2,7 @@
 # it: the variable table and the instance (a static library the tests and the model description
 # writer link too); then the FMI 2.0 layer: the shared library VirtualHuman.so and the packed
 # FMU; the FMI 3.0 layer: fmi3/CMakeLists.txt; the box, a second unit: box/CMakeLists.txt.
-add_library(vh_fmu_core STATIC core/component.cpp)
+add_library(vh_fmu_core STATIC core/component.cpp core/model_description_text.cpp)
 target_include_directories(vh_fmu_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vh_fmu_core PUBLIC vh_snapshot)
 

@@ -96,15 +96,6 @@ bool acceptable(const Variable& v, double x) {
   return std::isfinite(x) && !below && !(x > v.max);
 }
 
-std::string formatNumber(double value) {
-  char buffer[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
-}
-
 const std::vector<Variable>& variables() {
   static const std::vector<Variable> table = buildTable();  // immutable once built
   return table;

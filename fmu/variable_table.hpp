@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "fmu/core/model_description_text.hpp"
 #include "simulation/cosimulation.hpp"
 
 namespace vh::fmu {
@@ -14,10 +15,7 @@ namespace vh::fmu {
 // The interface's body: 6 root + 39 joint DoF (ROBIO 2011). A URDF with other sizes is refused.
 inline constexpr int kInterfaceNq = 46, kInterfaceNv = 45;
 
-enum class VariableType { kReal, kInteger, kBoolean, kString };
-// kIndependent: FMI 3.0's time only (timeVariable()), not in the table.
-enum class Causality { kParameter, kCalculatedParameter, kInput, kOutput, kIndependent };
-enum class Variability { kFixed, kTunable, kDiscrete, kContinuous };
+// VariableType, Causality, Variability: fmu/core/model_description_text.hpp.
 // Which inputs an output depends on directly at a communication point (the held controller
 // outputs are computed from the inputs set at the control instant that starts there).
 enum class Feedthrough { kNone, kComTarget, kHandTargets, kAllInputs };
@@ -95,10 +93,6 @@ bool acceptable(const Variable& v, double x);
 // The values an instance starts with: the defaults of the parameters, the URDF in resources,
 // and the targets at the standing pose of that body (simulation built with those settings).
 FmuValues defaultValues(const std::string& resource_urdf, const CoSimulation& simulation);
-
-// The shortest decimal that reads back to the same double ("0.1", not "0.10000000000000001"),
-// for the XML and for messages.
-std::string formatNumber(double value);
 
 // modelDescription.xml for these start values.
 std::string modelDescriptionXml(const FmuValues& start);

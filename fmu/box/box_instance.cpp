@@ -24,7 +24,7 @@ Status BoxInstance::setupExperiment(bool tolerance_defined, double tolerance, do
   if (checked != Status::kOK) return checked;
   if (tolerance_defined)
     log(Status::kOK, LogCategory::kEvents,
-        "tolerance = " + numberText(tolerance) +
+        "tolerance = " + formatNumber(tolerance) +
             " not used: RK4 substeps of at most solver.max_substep integrate the box");
   startExperiment(start_time, stop_time_defined, stop_time);
   return Status::kOK;
@@ -48,8 +48,8 @@ Status BoxInstance::exitInitializationMode() {
   terminated_ = false;
   last_successful_time_ = time();
   log(Status::kOK, LogCategory::kEvents,
-      "initialized at t = " + numberText(time()) + ": the box at rest in the hands, " +
-          numberText(simulation_->sag()) + " m below them");
+      "initialized at t = " + formatNumber(time()) + ": the box at rest in the hands, " +
+          formatNumber(simulation_->sag()) + " m below them");
   return Status::kOK;
 }
 
@@ -143,17 +143,17 @@ Status BoxInstance::setReal(const ValueReference vr[], size_t n, const double va
   if (!countMatches(function, n, n_values)) return Status::kError;
   // All values are checked before any is applied: a refused call changes nothing.
   for (size_t i = 0; i < n; ++i) {
-    const std::string shown = numberText(value[i]);
+    const std::string shown = formatNumber(value[i]);
     const BoxVariable* v = lookup(vr[i], function, shown);
     if (v == nullptr) return Status::kError;
     const std::string what = std::string(function) + ": '" + v->name + "' = " + shown;
     if (!v->settable())
       return refuse(what + " refused: '" + v->name + "' is " +
-                    (v == &timeVariable()                    ? "the independent variable"
-                     : v->kind == Kind::kCalculatedParameter ? "a calculated parameter"
-                                                             : "an output") +
+                    (v == &timeVariable()                              ? "the independent variable"
+                     : v->causality == Causality::kCalculatedParameter ? "a calculated parameter"
+                                                                       : "an output") +
                     " and cannot be set");
-    if (v->kind == Kind::kParameter && v->variability == Fixedness::kFixed &&
+    if (v->causality == Causality::kParameter && v->variability == Variability::kFixed &&
         !(phase_ & (kInstantiated | kInitialization)))
       return refuse(what + " refused: '" + v->name +
                     "' is a fixed parameter: it can only be set before " +
@@ -177,9 +177,9 @@ Status BoxInstance::doStep(double communication_point, double step_size) {
     phase_ = kStepFailed;
     terminated_ = true;
     log(Status::kDiscard, LogCategory::kWarning,
-        std::string(name(Call::kDoStep)) + ": at t = " + numberText(time()) + ", " + problem +
+        std::string(name(Call::kDoStep)) + ": at t = " + formatNumber(time()) + ", " + problem +
             "; the step is discarded and the FMU cannot continue: the results up to t = " +
-            numberText(time()) + " stand");
+            formatNumber(time()) + " stand");
     return Status::kDiscard;
   }
   // The simulation's clock starts at 0 at startTime.
@@ -190,10 +190,10 @@ Status BoxInstance::doStep(double communication_point, double step_size) {
     terminated_ = true;
     log(Status::kDiscard, LogCategory::kWarning,
         std::string(name(Call::kDoStep)) +
-            ": the box's state is no longer finite after t = " + numberText(time()) +
+            ": the box's state is no longer finite after t = " + formatNumber(time()) +
             " (the hands' inputs moved too fast for the grips?); the step "
             "is discarded and the FMU cannot continue: the results up to t = " +
-            numberText(time()) + " stand");
+            formatNumber(time()) + " stand");
     return Status::kDiscard;
   }
   last_successful_time_ = communication_time_ = end;
@@ -231,7 +231,7 @@ void BoxInstance::restoreState(const std::uint8_t* bytes, size_t size) {
   const std::vector<BoxVariable>& table = variables();
   for (std::size_t i = 0; i < table.size(); ++i)
     if (table[i].settable() && !acceptable(table[i], values_[i]))
-      throw SnapshotError("the state holds '" + table[i].name + "' = " + numberText(values_[i]) +
+      throw SnapshotError("the state holds '" + table[i].name + "' = " + formatNumber(values_[i]) +
                           ", out of its range " + rangeText(table[i]));
   checkRestoredTimes(phase);
   phase_ = static_cast<unsigned>(phase);
@@ -242,8 +242,8 @@ void BoxInstance::restoreState(const std::uint8_t* bytes, size_t size) {
     const double lag = start_time_ + simulation.time() - communication_time_;
     if (!(std::fabs(lag) <= 1e-9 * std::max(1.0, std::fabs(communication_time_))))
       throw SnapshotError(
-          "the state's box is at t = " + numberText(start_time_ + simulation.time()) +
-          ", the FMU at t = " + numberText(communication_time_));
+          "the state's box is at t = " + formatNumber(start_time_ + simulation.time()) +
+          ", the FMU at t = " + formatNumber(communication_time_));
     simulation_ = simulation;
   } else {
     simulation_.reset();

@@ -19,8 +19,8 @@ struct Builder {
                  double max, double start, const std::string& description) {
     BoxVariable v;
     v.name = name;
-    v.kind = Kind::kParameter;
-    v.variability = Fixedness::kFixed;
+    v.causality = Causality::kParameter;
+    v.variability = Variability::kFixed;
     v.unit = unit;
     v.min = min;
     v.min_exclusive = min_exclusive;
@@ -28,14 +28,14 @@ struct Builder {
     v.start = start;
     // FMI's min is inclusive; an open bound is said in the description (and enforced).
     v.description =
-        min_exclusive ? description + " (must be > " + numberText(min) + ")" : description;
+        min_exclusive ? description + " (must be > " + formatNumber(min) + ")" : description;
     table.push_back(v);
   }
   void input(int hand, const std::string& name, const char* unit, double min, double max,
              double start, const std::string& description) {
     BoxVariable v;
     v.name = name;
-    v.kind = Kind::kInput;
+    v.causality = Causality::kInput;
     v.unit = unit;
     v.min = min;
     v.max = max;
@@ -71,13 +71,13 @@ std::vector<BoxVariable> buildTable() {
   b.parameter("grip.damping", "N.s/m", 0.0, false, 1e5, 50.0,
               "Damping of each grip between the hand's and the handle's velocities (tunable: "
               "it stores no energy)");
-  b.table.back().variability = Fixedness::kTunable;
+  b.table.back().variability = Variability::kTunable;
   b.parameter("grip.stiffness_rot", "N.m/rad", 0.0, false, 1e5, 50.0,
               "Rotational stiffness of each grip: moment k_rot log(R_hand R_rest^T R_box^T)");
   b.parameter("grip.damping_rot", "N.m.s/rad", 0.0, false, 1e4, 1.0,
               "Rotational damping of each grip between the hand's and the box's angular "
               "velocities (tunable: it stores no energy)");
-  b.table.back().variability = Fixedness::kTunable;
+  b.table.back().variability = Variability::kTunable;
   b.parameter("solver.max_substep", "s", 1e-6, false, 2.5e-4, 2.5e-4,
               "Longest RK4 substep inside a communication step (each step is cut into equal "
               "substeps no longer than this, shorter where the box's fastest mode needs it)");
@@ -145,8 +145,8 @@ std::vector<BoxVariable> buildTable() {
            "(K + V + S)(t) - (K + V + S)(0) + dissipated - port work - input jump work (about 0)");
   BoxVariable sag;
   sag.name = "box.sag";
-  sag.kind = Kind::kCalculatedParameter;
-  sag.variability = Fixedness::kFixed;
+  sag.causality = Causality::kCalculatedParameter;
+  sag.variability = Variability::kFixed;
   sag.unit = "m";
   sag.description =
       "Stretch of each grip spring at rest, m g / (2 k): how far the box hangs "
@@ -155,35 +155,9 @@ std::vector<BoxVariable> buildTable() {
   return b.table;
 }
 
-const char* kindName(Kind k) {
-  switch (k) {
-    case Kind::kParameter:
-      return "parameter";
-    case Kind::kCalculatedParameter:
-      return "calculatedParameter";
-    case Kind::kInput:
-      return "input";
-    case Kind::kOutput:
-      return "output";
-  }
-  return "";
-}
-
-const char* variabilityName(Fixedness f) {
-  switch (f) {
-    case Fixedness::kFixed:
-      return "fixed";
-    case Fixedness::kTunable:
-      return "tunable";
-    case Fixedness::kContinuous:
-      return "continuous";
-  }
-  return "";
-}
-
 // Whether input `in` is one output `out` depends on directly.
 bool dependsOn(const BoxVariable& out, const BoxVariable& in) {
-  if (in.kind != Kind::kInput) return false;
+  if (in.causality != Causality::kInput) return false;
   const std::string suffix = in.name.substr(in.name.find('.') + 1);
   const bool turn = suffix.rfind("rotation.", 0) == 0 || suffix[0] == 'w';
   const bool pose = suffix.size() == 1 || suffix.rfind("rotation.", 0) == 0;
@@ -193,26 +167,6 @@ bool dependsOn(const BoxVariable& out, const BoxVariable& in) {
   if (out.dependency == Dependency::kHandTurn) return turn;
   return false;
 }
-
-struct UnitRow {
-  const char* name;
-  const char* base;
-};
-constexpr UnitRow kUnits[] = {
-    {"J", "kg=\"1\" m=\"2\" s=\"-2\""},
-    {"N", "kg=\"1\" m=\"1\" s=\"-2\""},
-    {"N.m", "kg=\"1\" m=\"2\" s=\"-2\""},
-    {"N.m.s/rad", "kg=\"1\" m=\"2\" s=\"-1\" rad=\"-1\""},
-    {"N.m/rad", "kg=\"1\" m=\"2\" s=\"-2\" rad=\"-1\""},
-    {"N.s/m", "kg=\"1\" s=\"-1\""},
-    {"N/m", "kg=\"1\" s=\"-2\""},
-    {"kg", "kg=\"1\""},
-    {"m", "m=\"1\""},
-    {"m/s", "m=\"1\" s=\"-1\""},
-    {"rad", "rad=\"1\""},
-    {"rad/s", "s=\"-1\" rad=\"1\""},
-    {"s", "s=\"1\""},
-};
 
 constexpr const char* kDescription =
     "A rigid box (uniform cuboid, 6 DoF, under gravity) carried in both hands of the virtual "
@@ -238,8 +192,8 @@ const BoxVariable& timeVariable() {
 }
 
 std::string rangeText(const BoxVariable& v) {
-  return std::string(v.min_exclusive ? "(" : "[") + numberText(v.min) + ", " +
-         (std::isinf(v.max) ? std::string("inf)") : numberText(v.max) + "]");
+  return std::string(v.min_exclusive ? "(" : "[") + formatNumber(v.min) + ", " +
+         (std::isinf(v.max) ? std::string("inf)") : formatNumber(v.max) + "]");
 }
 
 bool acceptable(const BoxVariable& v, double x) {
@@ -302,7 +256,7 @@ std::vector<double> outputsOf(const vh::box::BoxSimulation& simulation,
 std::string interfaceGuid() {
   std::string text;
   for (const BoxVariable& v : variables())
-    text += v.name + "|" + kindName(v.kind) + "|" + variabilityName(v.variability) + "\n";
+    text += v.name + "|" + causalityName(v.causality) + "|" + variabilityName(v.variability) + "\n";
   return guidOf("Box\n" + text);
 }
 
@@ -347,8 +301,15 @@ std::string modelDescriptionXml(int fmi_version) {
       << "    canSerializeFMUstate=\"true\"\n"
       << "    providesDirectionalDerivative=\"false\"/>\n";
   x << "  <UnitDefinitions>\n";
-  for (const UnitRow& u : kUnits)
-    x << "    <Unit name=\"" << u.name << "\"><BaseUnit " << u.base << "/></Unit>\n";
+  for (const UnitRow& u : unitRows()) {
+    bool used = false;  // the box declares only the units it uses
+    for (const BoxVariable& v : table) used = used || u.name == std::string(v.unit);
+    if (!used) continue;
+    if (u.base[0] == '\0')
+      x << "    <Unit name=\"" << u.name << "\"/>\n";
+    else
+      x << "    <Unit name=\"" << u.name << "\"><BaseUnit " << u.base << "/></Unit>\n";
+  }
   x << "  </UnitDefinitions>\n";
   x << "  <LogCategories>\n"
     << "    <Category name=\"logStatusError\" description=\"Errors: refused calls and values\"/>\n"
@@ -368,16 +329,17 @@ std::string modelDescriptionXml(int fmi_version) {
     const BoxVariable& v = table[i];
     if (!fmi3) x << "    <!-- " << i + 1 << " -->\n";
     x << (fmi3 ? "    <Float64" : "    <ScalarVariable") << " name=\"" << v.name
-      << "\" valueReference=\"" << i << "\" description=\"" << v.description << "\" causality=\""
-      << kindName(v.kind) << "\" variability=\"" << variabilityName(v.variability) << "\"";
-    if (v.kind == Kind::kParameter) x << " initial=\"exact\"";
-    if (v.kind == Kind::kCalculatedParameter || v.kind == Kind::kOutput)
+      << "\" valueReference=\"" << i << "\" description=\"" << xmlEscaped(v.description)
+      << "\" causality=\"" << causalityName(v.causality) << "\" variability=\""
+      << variabilityName(v.variability) << "\"";
+    if (v.causality == Causality::kParameter) x << " initial=\"exact\"";
+    if (v.causality == Causality::kCalculatedParameter || v.causality == Causality::kOutput)
       x << " initial=\"calculated\"";
     x << (fmi3 ? "" : ">\n      <Real") << " unit=\"" << v.unit << "\"";
     if (v.settable()) {
-      x << " min=\"" << numberText(v.min) << "\"";
-      if (v.max < kInf) x << " max=\"" << numberText(v.max) << "\"";
-      x << " start=\"" << numberText(v.start) << "\"";
+      x << " min=\"" << formatNumber(v.min) << "\"";
+      if (v.max < kInf) x << " max=\"" << formatNumber(v.max) << "\"";
+      x << " start=\"" << formatNumber(v.start) << "\"";
     }
     x << (fmi3 ? "/>\n" : "/>\n    </ScalarVariable>\n");
   }
@@ -388,7 +350,7 @@ std::string modelDescriptionXml(int fmi_version) {
   const std::size_t base = fmi3 ? 0 : 1;
   for (std::size_t i = 0; i < table.size(); ++i) {
     const BoxVariable& v = table[i];
-    if (v.kind != Kind::kOutput) continue;
+    if (v.causality != Causality::kOutput) continue;
     x << (fmi3 ? "    <Output valueReference=\"" : "      <Unknown index=\"") << i + base
       << "\" dependencies=\"";
     bool first = true;
@@ -403,7 +365,7 @@ std::string modelDescriptionXml(int fmi_version) {
   // The start pose follows from every parameter and the hands' inputs: no dependency list.
   for (std::size_t i = 0; i < table.size(); ++i) {
     const BoxVariable& v = table[i];
-    if (v.kind == Kind::kOutput || v.kind == Kind::kCalculatedParameter)
+    if (v.causality == Causality::kOutput || v.causality == Causality::kCalculatedParameter)
       x << (fmi3 ? "    <InitialUnknown valueReference=\"" : "      <Unknown index=\"") << i + base
         << "\"/>\n";
   }

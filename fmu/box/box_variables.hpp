@@ -12,8 +12,6 @@
 
 namespace vh::fmu::box {
 
-enum class Kind { kParameter, kCalculatedParameter, kInput, kOutput };
-enum class Fixedness { kFixed, kTunable, kContinuous };
 // The inputs an output depends on directly at a communication point.
 enum class Dependency {
   kNone,
@@ -24,8 +22,8 @@ enum class Dependency {
 
 struct BoxVariable {
   std::string name;
-  Kind kind = Kind::kOutput;
-  Fixedness variability = Fixedness::kContinuous;
+  Causality causality = Causality::kOutput;
+  Variability variability = Variability::kContinuous;
   const char* unit = "";
   std::string description;
   double min = -1e300, max = 1e300;  // parameters and inputs: the allowed range
@@ -34,7 +32,9 @@ struct BoxVariable {
   Dependency dependency = Dependency::kNone;
   int hand = -1;  // 0 left, 1 right: the hand of an input or of a grip output
 
-  bool settable() const { return kind == Kind::kParameter || kind == Kind::kInput; }
+  bool settable() const {
+    return causality == Causality::kParameter || causality == Causality::kInput;
+  }
 };
 
 // The value references, in table order.

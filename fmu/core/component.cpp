@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iterator>
 
 #include "serialization/snapshot_archive.hpp"
@@ -28,15 +27,6 @@ std::uint64_t stateChecksum(const std::uint8_t* bytes, std::size_t size) {
 }
 
 }  // namespace
-
-std::string numberText(double value) {
-  char buffer[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
-}
 
 std::string guidOf(const std::string& text) {
   std::uint64_t h1 = 14695981039346656037ull, h2 = 1099511628211ull * 31;
@@ -127,13 +117,13 @@ Status Component::checkExperiment(bool tolerance_defined, double tolerance, doub
   if (!allowed(name(Call::kSetupExperiment), kInstantiated)) return Status::kError;
   if (!std::isfinite(start_time))
     return refuse(std::string(name(Call::kSetupExperiment)) +
-                  ": startTime = " + numberText(start_time) + " is not finite");
+                  ": startTime = " + formatNumber(start_time) + " is not finite");
   if (stop_time_defined && !(stop_time >= start_time))
     return refuse(std::string(name(Call::kSetupExperiment)) + ": stopTime = " +
-                  numberText(stop_time) + " is before startTime = " + numberText(start_time));
+                  formatNumber(stop_time) + " is before startTime = " + formatNumber(start_time));
   if (tolerance_defined && !(tolerance > 0.0 && tolerance < 1.0))
     return refuse(std::string(name(Call::kSetupExperiment)) +
-                  ": tolerance = " + numberText(tolerance) + " is out of its range (0, 1)");
+                  ": tolerance = " + formatNumber(tolerance) + " is out of its range (0, 1)");
   return Status::kOK;
 }
 
@@ -149,28 +139,30 @@ Status Component::checkStep(double communication_point, double step_size, double
   const double now = time();
   if (!std::isfinite(communication_point) || !std::isfinite(step_size) || !(step_size > 0.0))
     return refuse(std::string(name(Call::kDoStep)) +
-                  ": currentCommunicationPoint = " + numberText(communication_point) +
-                  ", communicationStepSize = " + numberText(step_size) +
+                  ": currentCommunicationPoint = " + formatNumber(communication_point) +
+                  ", communicationStepSize = " + formatNumber(step_size) +
                   ": the step size must be a finite number > 0");
   if (std::fabs(communication_point - now) > 1e-9 * std::max(1.0, std::fabs(now)))
-    return refuse(std::string(name(Call::kDoStep)) + ": currentCommunicationPoint = " +
-                  numberText(communication_point) + ", but the FMU is at t = " + numberText(now));
+    return refuse(std::string(name(Call::kDoStep)) +
+                  ": currentCommunicationPoint = " + formatNumber(communication_point) +
+                  ", but the FMU is at t = " + formatNumber(now));
   *end = communication_point + step_size;
   // The communication point may differ from the FMU's time by rounding; the step must still
   // end after it, and be resolvable at this time (1e-5 s is below a double's spacing at 1e11 s):
   // the FMU advances by end - now, which must be the step asked for within half of it.
   if (!(*end > now) || std::fabs((*end - now) - step_size) > 0.5 * step_size)
     return refuse(
-        std::string(name(Call::kDoStep)) + ": the step from currentCommunicationPoint = " +
-        numberText(communication_point) + " by communicationStepSize = " + numberText(step_size) +
-        " ends at t = " + numberText(*end) +
-        (*end > now ? ", " + numberText(*end - now) + " s after" : ", not after") +
-        " the FMU's time " + numberText(now) +
+        std::string(name(Call::kDoStep)) +
+        ": the step from currentCommunicationPoint = " + formatNumber(communication_point) +
+        " by communicationStepSize = " + formatNumber(step_size) +
+        " ends at t = " + formatNumber(*end) +
+        (*end > now ? ", " + formatNumber(*end - now) + " s after" : ", not after") +
+        " the FMU's time " + formatNumber(now) +
         (*end - communication_point != step_size ? " (the step is below the resolution of t)"
                                                  : ""));
   if (stop_time_defined_ && *end > stop_time_ + 1e-9 * std::max(1.0, std::fabs(stop_time_)))
-    return refuse(std::string(name(Call::kDoStep)) + ": the step ends at t = " + numberText(*end) +
-                  ", after stopTime = " + numberText(stop_time_));
+    return refuse(std::string(name(Call::kDoStep)) + ": the step ends at t = " +
+                  formatNumber(*end) + ", after stopTime = " + formatNumber(stop_time_));
   return Status::kOK;
 }
 
@@ -185,10 +177,10 @@ void Component::checkRestoredTimes(long long phase) const {
       (stop_time_defined_ && !(stop_time_ >= start_time_)) ||  // +inf: fmi2SetupExperiment's
       communication_time_ < start_time_ || last_successful_time_ < start_time_ ||
       last_successful_time_ > communication_time_)
-    throw SnapshotError("the state holds inconsistent times: startTime " + numberText(start_time_) +
-                        ", t " + numberText(communication_time_) + ", last successful " +
-                        numberText(last_successful_time_) +
-                        (stop_time_defined_ ? ", stopTime " + numberText(stop_time_) : ""));
+    throw SnapshotError("the state holds inconsistent times: startTime " +
+                        formatNumber(start_time_) + ", t " + formatNumber(communication_time_) +
+                        ", last successful " + formatNumber(last_successful_time_) +
+                        (stop_time_defined_ ? ", stopTime " + formatNumber(stop_time_) : ""));
 }
 
 void Component::refuseStateToken(const std::string& interface) const {
@@ -203,7 +195,7 @@ Status Component::getState(void** state) {
   if (blob == nullptr) blob = new StateBlob;  // else overwrite the one the master passes back
   blob->bytes = saveState();
   *state = blob;
-  log(Status::kOK, LogCategory::kEvents, "FMU state saved at t = " + numberText(time()));
+  log(Status::kOK, LogCategory::kEvents, "FMU state saved at t = " + formatNumber(time()));
   return Status::kOK;
 }
 
@@ -225,7 +217,7 @@ Status Component::setState(void* state) {
     }
     return refuse((std::string(name(Call::kSetFMUstate)) + ": ") + e.what());
   }
-  log(Status::kOK, LogCategory::kEvents, "FMU state restored at t = " + numberText(time()));
+  log(Status::kOK, LogCategory::kEvents, "FMU state restored at t = " + formatNumber(time()));
   return Status::kOK;
 }
 

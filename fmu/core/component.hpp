@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "fmu/core/model_description_text.hpp"
+
 namespace vh::fmu {
 
 // The states of the co-simulation state machine, as bits for masks. FMI 2.0's (section 4.2.4);
@@ -76,8 +78,6 @@ struct Dialect {
 // The master's logger: status, category, message (already formatted; no '%' directives).
 using Logger = std::function<void(Status, const char* category, const char* message)>;
 
-// The shortest decimal that reads back to the same double ("0.1", not "0.10000000000000001").
-std::string numberText(double value);
 // A GUID-shaped 128-bit hash (two FNV-1a variants) of an interface's text: a unit's
 // instantiation token, which changes when its interface does.
 std::string guidOf(const std::string& text);

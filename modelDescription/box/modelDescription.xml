@@ -285,7 +285,7 @@
       <Real unit="J"/>
     </ScalarVariable>
     <!-- 61 -->
-    <ScalarVariable name="energy.dissipated" valueReference="60" description="Energy the grip dampers dissipated since the start (>= 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.dissipated" valueReference="60" description="Energy the grip dampers dissipated since the start (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
     <!-- 62 -->
