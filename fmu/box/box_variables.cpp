@@ -65,16 +65,17 @@ std::vector<BoxVariable> buildTable() {
     b.parameter(std::string("box.size.") + kAxes[i], "m", 0.01, false, 3.0, size[i],
                 std::string("Edge of the uniform cuboid along its ") + kAxes[i] +
                     " axis (its inertia: I_xx = m (b^2 + c^2) / 12 ...)");
-  b.parameter("grip.stiffness", "N/m", 100.0, false, 1e6, 5000.0,
+  const vh::box::BoxParameters defaults;  // the grips' defaults and why: box_model.hpp
+  b.parameter("grip.stiffness", "N/m", 100.0, false, 1e6, defaults.stiffness,
               "Stiffness of each grip spring between the hand point and the box's handle (from "
               "100 N/m: the box hangs m g / (2 k) below the hands, under 5 m)");
-  b.parameter("grip.damping", "N.s/m", 0.0, false, 1e5, 50.0,
+  b.parameter("grip.damping", "N.s/m", 0.0, false, 1e5, defaults.damping,
               "Damping of each grip between the hand's and the handle's velocities (tunable: "
               "it stores no energy)");
   b.table.back().variability = Variability::kTunable;
-  b.parameter("grip.stiffness_rot", "N.m/rad", 0.0, false, 1e5, 50.0,
+  b.parameter("grip.stiffness_rot", "N.m/rad", 0.0, false, 1e5, defaults.stiffness_rot,
               "Rotational stiffness of each grip: moment k_rot log(R_hand R_rest^T R_box^T)");
-  b.parameter("grip.damping_rot", "N.m.s/rad", 0.0, false, 1e4, 1.0,
+  b.parameter("grip.damping_rot", "N.m.s/rad", 0.0, false, 1e4, defaults.damping_rot,
               "Rotational damping of each grip between the hand's and the box's angular "
               "velocities (tunable: it stores no energy)");
   b.table.back().variability = Variability::kTunable;

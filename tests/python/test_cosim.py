@@ -13,9 +13,10 @@ Python master (examples/vhfmu/cosim_master.py), libcosim and Ecos.
    printed, the order of the coupling error measured.
 6. The box's own energy balance closes.
 7. libcosim and Ecos run lift.ssp 5 s at 1 ms; their outputs equal the master's Jacobi:
-   libcosim's bit for bit; Ecos's bit for bit with the master on Ecos's summed clock over the
-   lift's first 2 s, within 1e-2 relative (measured 7e-4) over 5 s; the body's GetReal side
-   effect that parts them is shown on the body alone (xfail until the body is fixed).
+   libcosim's bit for bit; Ecos's bit for bit with the master on Ecos's summed clock (every
+   output but those fed through from an exchanged input, which Ecos reads after setting the
+   next inputs); reading the body's outputs between setting its inputs and its step changes
+   nothing (shown on the body alone).
 8. fmpy's simulate_ssp fails on the SSP as the docstring of vhfmu.cosim_engines says.
 9. FMU states through the master: a restored system replays bit for bit. FMI 3.0 units give the
    FMI 2.0 units' numbers.
@@ -302,42 +303,45 @@ def summed_clock_run(ports, lift_ssp, lift_targets):
                                     clock="summed").run(DURATION, 0.01)
 
 
-ECOS_FEEDTHROUGH = lift.HAND_WRENCH + ("energy.spring", "energy.input_jump_work",
-                                       "energy.balance_error")
+def _fed_through(fmu, connected_inputs) -> tuple:
+    """The outputs that depend directly on a connected input (ModelStructure): read after the
+    inputs are set, they show the new inputs; read before, the old ones."""
+    import fmpy
+
+    md = fmpy.read_model_description(str(fmu))
+    return tuple(u.variable.name for u in md.outputs
+                 if any(d.name in connected_inputs for d in (u.dependencies or [])))
 
 
-def test_ecos_matches_the_master(runs, ecos_run, summed_clock_run):
+def test_ecos_matches_the_master(runs, ecos_run, summed_clock_run, fmu_file, box_fmu_file):
     """Ecos is Jacobi too, with two differences in how it calls the FMUs:
     - it sums its clock (t += h) and tells its FMUs (and our input function) those times: the
       master on the same summed clock (`clock="summed"`) removes that difference;
-    - after each step it sets the exchanged inputs at once and reads every output again, before
-      the next step's external inputs. A GetReal of the body between setting its inputs and
-      its doStep changes the body's trajectory (test_body_reading_outputs_changes_nothing
-      shows it on the body alone), so from the first control instant where it bites (2.01 s in
-      the lift) the runs part.
-    So: bit for bit with the summed-clock master over the lift's first 2 s; over 5 s within
-    1e-2 relative (to max(1, |value|); measured about 1e-3) of either master. The box's
-    outputs that depend directly on its hand inputs (grip wrench, spring energy, input jump
-    work) are left out of the box's comparison: Ecos reads them with the next step's inputs."""
-    for unit, skip in ((lift.BODY, ()), (lift.BOX, ECOS_FEEDTHROUGH)):
+    - after each step it sets the exchanged inputs at once and reads every output again: the
+      outputs with direct feedthrough from an exchanged input (the body's held controller
+      outputs, whose control instant feeds the grip wrench forward; the box's grip wrench and
+      spring energy) are recorded with the next step's inputs, so they are left out.
+    Every other output, the trajectories of both units, is equal bit for bit over the run with
+    the summed-clock master, and within 1e-2 relative (to max(1, |value|)) of the integer-clock
+    master."""
+    skips = {lift.BODY: _fed_through(fmu_file, lift.HAND_WRENCH),
+             lift.BOX: _fed_through(box_fmu_file, lift.HAND_MOTION)}
+    assert "tau[1]" in skips[lift.BODY] and "com.x" not in skips[lift.BODY]
+    assert "interaction.lhand.force.z" in skips[lift.BOX]
+    for unit in (lift.BODY, lift.BOX):
         ours, theirs = _aligned(summed_clock_run.data[unit], ecos_run[unit])
         assert len(ours) == int(DURATION / 0.01) + 1
-        columns = _float_columns(ours, theirs, skip)
-        lift_phase = ours["time"] <= lift.LIFT_DURATION
-        differing = [n for n in columns
-                     if not np.array_equal(ours[n][lift_phase], theirs[n][lift_phase])]
+        columns = _float_columns(ours, theirs, skips[unit])
+        differing = [n for n in columns if not np.array_equal(ours[n], theirs[n])]
         assert not differing, (unit, differing[:5])
         integer, _ = _aligned(runs("jacobi").data[unit], ecos_run[unit])
-        for clock, master in (("summed", ours), ("integer", integer)):
-            worst = _worst(master, theirs, columns)
-            print(f"\nEcos vs master (Jacobi, 1 ms, {clock} clock), {unit}: largest relative "
-                  f"difference over {DURATION} s {worst[0]:.2e} ({worst[1]})")
-            assert worst[0] < 1e-2, (clock, worst)
+        worst = _worst(integer, theirs, columns)
+        print(f"\nEcos vs master (Jacobi, 1 ms), {unit}: bit for bit on Ecos's summed clock, "
+              f"{len(columns)} outputs over {DURATION} s ({len(skips[unit])} fed through left "
+              f"out); on the integer clock within {worst[0]:.2e} relative ({worst[1]})")
+        assert worst[0] < 1e-2, worst
 
 
-@pytest.mark.xfail(reason="VirtualHuman.fmu: a GetReal between setting the inputs and doStep "
-                          "changes the step's result (reported to the body's engineer)",
-                   strict=False)
 def test_body_reading_outputs_changes_nothing(ports, fmu_file):
     """fmi2GetReal is an observation: reading every output after setting an input and before
     doStep must leave the trajectory as it is. Two bodies get the same inputs (a grip force that
