@@ -79,9 +79,7 @@ def main(argv=None) -> int:
         inputs = cosim_master.table_inputs(
             {tuple(name.split(".", 1)): (times, values) for name, values in columns.items()})
     elif lift.BODY in names and not args.no_lift:
-        import fmpy
-        body = fmus.get(lift.BODY, system.component(lift.BODY).path)
-        inputs = lift.lift_inputs(lift.initial_hand_targets(fmpy.read_model_description(str(body))))
+        inputs = lift.lift_inputs(lift.parameter_set_targets(system))
     master = cosim_master.CosimMaster(system, step_size=args.step, algorithm=args.algorithm,
                                       inputs=inputs, parameters=_pairs(args.set, "--set"),
                                       fmus=fmus)

@@ -21,7 +21,8 @@ double numberOf(const Variable& v, FmuValues& values) {
 
 // The fixed settings, which need a new simulation when they change.
 bool sameFixedSettings(const CoSimulationSettings& a, const CoSimulationSettings& b) {
-  return a.urdf_path == b.urdf_path && a.plant.contact.friction == b.plant.contact.friction &&
+  return a.urdf_path == b.urdf_path && a.start_pose == b.start_pose &&
+         a.plant.contact.friction == b.plant.contact.friction &&
          a.plant.contact.stiffness == b.plant.contact.stiffness &&
          a.plant.contact.damping == b.plant.contact.damping &&
          a.plant.body_contact_stiffness == b.plant.body_contact_stiffness &&
@@ -77,6 +78,7 @@ CoSimulationSettings Instance::wantedSettings() const {
   wanted.urdf_path = values_.urdf.empty() ? defaults_.settings.urdf_path : values_.urdf;
   wanted.control.friction = wanted.plant.contact.friction;
   wanted.control.qp_engine = static_cast<QpEngine>(values_.qp_solver);  // checked when set
+  wanted.start_pose = values_.hold_pose ? StartPose::kHolding : StartPose::kArmsDown;
   return wanted;
 }
 

@@ -27,6 +27,8 @@ struct FmuValues {
   // As set: the value of a QpEngine (1 active set, 2 SLSQP), settings.control.qp_engine when
   // the simulation is built.
   int qp_solver = static_cast<int>(QpEngine::kActiveSet);
+  // As set: settings.start_pose (kHolding if true) when the simulation is built.
+  bool hold_pose = false;
   CoSimulationInputs inputs;
 };
 

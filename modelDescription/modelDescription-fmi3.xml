@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="VirtualHuman"
-  instantiationToken="{4dec0e1b-af47-5011-08da-506114b478da}"
+  instantiationToken="{6b52fcbf-2636-62a6-fdca-e5714a403629}"
   description="A 70 kg virtual human (6 root + 39 joint DoF) on flat ground that keeps its balance while it reaches with its hands: energy-based two-level prioritized control (Liu et al., ROBIO 2011), CVODE integration"
   version="0.1.0"
   generationTool="VirtualHuman 0.1.0 (fmu/variable_table.cpp)"
@@ -56,7 +56,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="297" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="298" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
     <Float64 name="com.kp" valueReference="0" description="CoM task stiffness (high priority); at most 2e4: sqrt(kp / 70 kg) = 17 rad/s, well inside what a 10 ms control period tracks" causality="parameter" variability="tunable" initial="exact" unit="N/m" min="0" max="2e+04" start="1e+03"/>
     <Float64 name="com.kd" valueReference="1" description="CoM task damping; at most 5e3: damping ratio 2 at the largest com.kp" causality="parameter" variability="tunable" initial="exact" unit="N.s/m" min="0" max="5e+03" start="5e+02"/>
     <Float64 name="hand.kp" valueReference="2" description="Hand task translational stiffness (low priority; ICRA 2011: 400); at most 1e4, 25 times the paper's" causality="parameter" variability="tunable" initial="exact" unit="N/m" min="0" max="1e+04" start="4e+02"/>
@@ -95,185 +95,185 @@
     <String name="model.urdf" valueReference="35" description="Path of the body's URDF, a readable regular file of at most 16 MiB (no FIFO or device); empty: the URDF in the FMU's resources" causality="parameter" variability="fixed" initial="exact">
       <Start value=""/>
     </String>
-    <Float64 name="model.mass" valueReference="36" description="Total mass of the body" causality="calculatedParameter" variability="fixed" initial="calculated" unit="kg"/>
-    <Float64 name="model.shoulder_height" valueReference="37" description="Height of the left shoulder joint in the standing pose (the scenarios' target height)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
-    <Float64 name="initial.com.x" valueReference="38" description="CoM in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
-    <Float64 name="initial.com.y" valueReference="39" description="CoM in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
-    <Float64 name="initial.com.z" valueReference="40" description="CoM in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
-    <Float64 name="initial.lhand.x" valueReference="41" description="Left hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
-    <Float64 name="initial.lhand.y" valueReference="42" description="Left hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
-    <Float64 name="initial.lhand.z" valueReference="43" description="Left hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
-    <Float64 name="initial.rhand.x" valueReference="44" description="Right hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
-    <Float64 name="initial.rhand.y" valueReference="45" description="Right hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
-    <Float64 name="initial.rhand.z" valueReference="46" description="Right hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
-    <Float64 name="target.com.x" valueReference="47" description="CoM target (high priority task), world frame; within 1 m of the feet horizontally, 0.3 m (a deep squat) to 1.5 m high" causality="input" variability="continuous" declaredType="Position" min="-1" max="1" start="0.001341570300652279"/>
-    <Float64 name="target.com.y" valueReference="48" description="CoM target (high priority task), world frame; within 1 m of the feet horizontally, 0.3 m (a deep squat) to 1.5 m high" causality="input" variability="continuous" declaredType="Position" min="-1" max="1" start="-7.33540212698764e-18"/>
-    <Float64 name="target.com.z" valueReference="49" description="CoM target (high priority task), world frame; within 1 m of the feet horizontally, 0.3 m (a deep squat) to 1.5 m high" causality="input" variability="continuous" declaredType="Position" min="0.3" max="1.5" start="0.9914529460059096"/>
-    <Float64 name="target.lhand.x" valueReference="50" description="Left hand target (low priority task), world frame; within 3 m of the feet horizontally (the paper's out-of-reach targets are 2 m away), -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-3" max="3" start="0.04690586656843834"/>
-    <Float64 name="target.lhand.y" valueReference="51" description="Left hand target (low priority task), world frame; within 3 m of the feet horizontally (the paper's out-of-reach targets are 2 m away), -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-3" max="3" start="0.18"/>
-    <Float64 name="target.lhand.z" valueReference="52" description="Left hand target (low priority task), world frame; within 3 m of the feet horizontally (the paper's out-of-reach targets are 2 m away), -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-0.5" max="3" start="0.8357590041578018"/>
-    <Float64 name="target.rhand.x" valueReference="53" description="Right hand target (low priority task), world frame; within 3 m of the feet horizontally, -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-3" max="3" start="0.04690586656843834"/>
-    <Float64 name="target.rhand.y" valueReference="54" description="Right hand target (low priority task), world frame; within 3 m of the feet horizontally, -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-3" max="3" start="-0.18"/>
-    <Float64 name="target.rhand.z" valueReference="55" description="Right hand target (low priority task), world frame; within 3 m of the feet horizontally, -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-0.5" max="3" start="0.8357590041578018"/>
-    <Float64 name="target.lhand.rotation.x" valueReference="56" description="Left hand orientation target: rotation vector from the standing orientation, world frame (R^d = exp(r) R_0; 0 holds the hand as it stands); each component within +-pi" causality="input" variability="continuous" unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0"/>
-    <Float64 name="target.lhand.rotation.y" valueReference="57" description="Left hand orientation target: rotation vector from the standing orientation, world frame (R^d = exp(r) R_0; 0 holds the hand as it stands); each component within +-pi" causality="input" variability="continuous" unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0"/>
-    <Float64 name="target.lhand.rotation.z" valueReference="58" description="Left hand orientation target: rotation vector from the standing orientation, world frame (R^d = exp(r) R_0; 0 holds the hand as it stands); each component within +-pi" causality="input" variability="continuous" unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0"/>
-    <Float64 name="target.rhand.rotation.x" valueReference="59" description="Right hand orientation target: rotation vector from the standing orientation, world frame (R^d = exp(r) R_0; 0 holds the hand as it stands); each component within +-pi" causality="input" variability="continuous" unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0"/>
-    <Float64 name="target.rhand.rotation.y" valueReference="60" description="Right hand orientation target: rotation vector from the standing orientation, world frame (R^d = exp(r) R_0; 0 holds the hand as it stands); each component within +-pi" causality="input" variability="continuous" unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0"/>
-    <Float64 name="target.rhand.rotation.z" valueReference="61" description="Right hand orientation target: rotation vector from the standing orientation, world frame (R^d = exp(r) R_0; 0 holds the hand as it stands); each component within +-pi" causality="input" variability="continuous" unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0"/>
-    <Boolean name="constraint.enabled" valueReference="62" description="Energy-based motion constraint on the low-priority targets (eq. 13-17)" causality="input" variability="discrete" start="true"/>
-    <Float64 name="com.x" valueReference="63" description="Centre of mass (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="com.y" valueReference="64" description="Centre of mass (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="com.z" valueReference="65" description="Centre of mass (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="com.vx" valueReference="66" description="Centre of mass velocity (vx)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="com.vy" valueReference="67" description="Centre of mass velocity (vy)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="com.vz" valueReference="68" description="Centre of mass velocity (vz)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="com.distance" valueReference="69" description="Distance of the CoM from its target" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="lhand.x" valueReference="70" description="Left hand position (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="lhand.y" valueReference="71" description="Left hand position (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="lhand.z" valueReference="72" description="Left hand position (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="rhand.x" valueReference="73" description="Right hand position (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="rhand.y" valueReference="74" description="Right hand position (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="rhand.z" valueReference="75" description="Right hand position (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="energy.kinetic" valueReference="76" description="Kinetic energy E = 1/2 v^T M v" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
-    <Float64 name="energy.U_com" valueReference="77" description="CoM task potential at the control instant (eq. 13)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
-    <Float64 name="energy.U_hands" valueReference="78" description="Low-priority potentials at the original targets, control instant (eq. 13)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
-    <Float64 name="energy.U_hands_constrained" valueReference="79" description="Low-priority potentials at the shrunk targets, control instant (eq. 17)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
-    <Float64 name="energy.theta1" valueReference="80" description="Theta1 = E + U_com at the control instant (eq. 14)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
-    <Float64 name="energy.bound" valueReference="81" description="Bound U_com_max - Theta1 at the control instant (eq. 15)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
-    <Float64 name="energy.balance_error" valueReference="82" description="(E + V)(t) - (E + V)(0) - work of actuators, contacts, stops and interaction ports (energy.port_work)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
-    <Float64 name="constraint.alpha" valueReference="83" description="Shrink factor of the low-priority targets (eq. 17): the smallest of constraint.alpha[k]" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Boolean name="constraint.active" valueReference="84" description="The motion constraint shrinks the targets (alpha &lt; 1)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="waist.angle" valueReference="85" description="Angle of the waist (pelvis) from upright at the control instant" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="constraint.alpha_levels" valueReference="86" description="Shrink factor alpha_k of each priority level's targets (EB-8), levels 1-5 (FMI 2.0: constraint.alpha[k])" causality="output" variability="continuous" initial="calculated" unit="1">
+    <Boolean name="model.hold_pose" valueReference="36" description="Start with the forearms forward, the hands in front of the pelvis at belly height (the pose that holds a box in both hands: shoulders 0.2 rad, elbows 1.1 rad flexed), in static equilibrium at t = 0; false: arms down, the paper's scenarios' start. The hand targets the master does not set follow the pose" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="model.mass" valueReference="37" description="Total mass of the body" causality="calculatedParameter" variability="fixed" initial="calculated" unit="kg"/>
+    <Float64 name="model.shoulder_height" valueReference="38" description="Height of the left shoulder joint in the standing pose (the scenarios' target height)" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.com.x" valueReference="39" description="CoM in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.com.y" valueReference="40" description="CoM in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.com.z" valueReference="41" description="CoM in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.lhand.x" valueReference="42" description="Left hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.lhand.y" valueReference="43" description="Left hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.lhand.z" valueReference="44" description="Left hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.rhand.x" valueReference="45" description="Right hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.rhand.y" valueReference="46" description="Right hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="initial.rhand.z" valueReference="47" description="Right hand in the standing pose at t = 0" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="Position"/>
+    <Float64 name="target.com.x" valueReference="48" description="CoM target (high priority task), world frame; within 1 m of the feet horizontally, 0.3 m (a deep squat) to 1.5 m high" causality="input" variability="continuous" declaredType="Position" min="-1" max="1" start="0.001341570300652279"/>
+    <Float64 name="target.com.y" valueReference="49" description="CoM target (high priority task), world frame; within 1 m of the feet horizontally, 0.3 m (a deep squat) to 1.5 m high" causality="input" variability="continuous" declaredType="Position" min="-1" max="1" start="-7.33540212698764e-18"/>
+    <Float64 name="target.com.z" valueReference="50" description="CoM target (high priority task), world frame; within 1 m of the feet horizontally, 0.3 m (a deep squat) to 1.5 m high" causality="input" variability="continuous" declaredType="Position" min="0.3" max="1.5" start="0.9914529460059096"/>
+    <Float64 name="target.lhand.x" valueReference="51" description="Left hand target (low priority task), world frame; within 3 m of the feet horizontally (the paper's out-of-reach targets are 2 m away), -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-3" max="3" start="0.04690586656843834"/>
+    <Float64 name="target.lhand.y" valueReference="52" description="Left hand target (low priority task), world frame; within 3 m of the feet horizontally (the paper's out-of-reach targets are 2 m away), -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-3" max="3" start="0.18"/>
+    <Float64 name="target.lhand.z" valueReference="53" description="Left hand target (low priority task), world frame; within 3 m of the feet horizontally (the paper's out-of-reach targets are 2 m away), -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-0.5" max="3" start="0.8357590041578018"/>
+    <Float64 name="target.rhand.x" valueReference="54" description="Right hand target (low priority task), world frame; within 3 m of the feet horizontally, -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-3" max="3" start="0.04690586656843834"/>
+    <Float64 name="target.rhand.y" valueReference="55" description="Right hand target (low priority task), world frame; within 3 m of the feet horizontally, -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-3" max="3" start="-0.18"/>
+    <Float64 name="target.rhand.z" valueReference="56" description="Right hand target (low priority task), world frame; within 3 m of the feet horizontally, -0.5 to 3 m high" causality="input" variability="continuous" declaredType="Position" min="-0.5" max="3" start="0.8357590041578018"/>
+    <Float64 name="target.lhand.rotation.x" valueReference="57" description="Left hand orientation target: rotation vector from the standing orientation, world frame (R^d = exp(r) R_0; 0 holds the hand as it stands); each component within +-pi" causality="input" variability="continuous" unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+    <Float64 name="target.lhand.rotation.y" valueReference="58" description="Left hand orientation target: rotation vector from the standing orientation, world frame (R^d = exp(r) R_0; 0 holds the hand as it stands); each component within +-pi" causality="input" variability="continuous" unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+    <Float64 name="target.lhand.rotation.z" valueReference="59" description="Left hand orientation target: rotation vector from the standing orientation, world frame (R^d = exp(r) R_0; 0 holds the hand as it stands); each component within +-pi" causality="input" variability="continuous" unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+    <Float64 name="target.rhand.rotation.x" valueReference="60" description="Right hand orientation target: rotation vector from the standing orientation, world frame (R^d = exp(r) R_0; 0 holds the hand as it stands); each component within +-pi" causality="input" variability="continuous" unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+    <Float64 name="target.rhand.rotation.y" valueReference="61" description="Right hand orientation target: rotation vector from the standing orientation, world frame (R^d = exp(r) R_0; 0 holds the hand as it stands); each component within +-pi" causality="input" variability="continuous" unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+    <Float64 name="target.rhand.rotation.z" valueReference="62" description="Right hand orientation target: rotation vector from the standing orientation, world frame (R^d = exp(r) R_0; 0 holds the hand as it stands); each component within +-pi" causality="input" variability="continuous" unit="rad" min="-3.141592653589793" max="3.141592653589793" start="0"/>
+    <Boolean name="constraint.enabled" valueReference="63" description="Energy-based motion constraint on the low-priority targets (eq. 13-17)" causality="input" variability="discrete" start="true"/>
+    <Float64 name="com.x" valueReference="64" description="Centre of mass (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="com.y" valueReference="65" description="Centre of mass (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="com.z" valueReference="66" description="Centre of mass (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="com.vx" valueReference="67" description="Centre of mass velocity (vx)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="com.vy" valueReference="68" description="Centre of mass velocity (vy)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="com.vz" valueReference="69" description="Centre of mass velocity (vz)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="com.distance" valueReference="70" description="Distance of the CoM from its target" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="lhand.x" valueReference="71" description="Left hand position (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="lhand.y" valueReference="72" description="Left hand position (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="lhand.z" valueReference="73" description="Left hand position (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="rhand.x" valueReference="74" description="Right hand position (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="rhand.y" valueReference="75" description="Right hand position (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="rhand.z" valueReference="76" description="Right hand position (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="energy.kinetic" valueReference="77" description="Kinetic energy E = 1/2 v^T M v" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="energy.U_com" valueReference="78" description="CoM task potential at the control instant (eq. 13)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="energy.U_hands" valueReference="79" description="Low-priority potentials at the original targets, control instant (eq. 13)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="energy.U_hands_constrained" valueReference="80" description="Low-priority potentials at the shrunk targets, control instant (eq. 17)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="energy.theta1" valueReference="81" description="Theta1 = E + U_com at the control instant (eq. 14)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="energy.bound" valueReference="82" description="Bound U_com_max - Theta1 at the control instant (eq. 15)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="energy.balance_error" valueReference="83" description="(E + V)(t) - (E + V)(0) - work of actuators, contacts, stops and interaction ports (energy.port_work)" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="constraint.alpha" valueReference="84" description="Shrink factor of the low-priority targets (eq. 17): the smallest of constraint.alpha[k]" causality="output" variability="continuous" initial="calculated" unit="1"/>
+    <Boolean name="constraint.active" valueReference="85" description="The motion constraint shrinks the targets (alpha &lt; 1)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="waist.angle" valueReference="86" description="Angle of the waist (pelvis) from upright at the control instant" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="constraint.alpha_levels" valueReference="87" description="Shrink factor alpha_k of each priority level's targets (EB-8), levels 1-5 (FMI 2.0: constraint.alpha[k])" causality="output" variability="continuous" initial="calculated" unit="1">
       <Dimension start="5"/>
     </Float64>
-    <Float64 name="energy.theta_levels" valueReference="91" description="Storage Theta_k = E + potentials of levels 1..k at their shrunk targets (EB-6), levels 1-5 (FMI 2.0: energy.theta[k])" causality="output" variability="continuous" initial="calculated" declaredType="Energy">
+    <Float64 name="energy.theta_levels" valueReference="92" description="Storage Theta_k = E + potentials of levels 1..k at their shrunk targets (EB-6), levels 1-5 (FMI 2.0: energy.theta[k])" causality="output" variability="continuous" initial="calculated" declaredType="Energy">
       <Dimension start="5"/>
     </Float64>
-    <Float64 name="energy.bound_levels" valueReference="96" description="Energy B_k left below level k: U^max_k - Theta_k (EB-7), levels 1-5 (FMI 2.0: energy.bound[k])" causality="output" variability="continuous" initial="calculated" declaredType="Energy">
+    <Float64 name="energy.bound_levels" valueReference="97" description="Energy B_k left below level k: U^max_k - Theta_k (EB-7), levels 1-5 (FMI 2.0: energy.bound[k])" causality="output" variability="continuous" initial="calculated" declaredType="Energy">
       <Dimension start="5"/>
     </Float64>
-    <Float64 name="target.lhand_constrained.x" valueReference="101" description="Left hand target after the constraint (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="target.lhand_constrained.y" valueReference="102" description="Left hand target after the constraint (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="target.lhand_constrained.z" valueReference="103" description="Left hand target after the constraint (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="target.rhand_constrained.x" valueReference="104" description="Right hand target after the constraint (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="target.rhand_constrained.y" valueReference="105" description="Right hand target after the constraint (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="target.rhand_constrained.z" valueReference="106" description="Right hand target after the constraint (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="force.lhand.norm" valueReference="107" description="Norm of the optimal left hand task force (QP)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
-    <Float64 name="force.rhand.norm" valueReference="108" description="Norm of the optimal right hand task force (QP)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
-    <Float64 name="force.com.norm" valueReference="109" description="Norm of the optimal CoM task force (QP)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
-    <Float64 name="tau" valueReference="110" description="Joint torques (39), held over the control period (eq. 5)" causality="output" variability="continuous" initial="calculated" declaredType="Torque">
+    <Float64 name="target.lhand_constrained.x" valueReference="102" description="Left hand target after the constraint (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="target.lhand_constrained.y" valueReference="103" description="Left hand target after the constraint (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="target.lhand_constrained.z" valueReference="104" description="Left hand target after the constraint (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="target.rhand_constrained.x" valueReference="105" description="Right hand target after the constraint (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="target.rhand_constrained.y" valueReference="106" description="Right hand target after the constraint (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="target.rhand_constrained.z" valueReference="107" description="Right hand target after the constraint (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="force.lhand.norm" valueReference="108" description="Norm of the optimal left hand task force (QP)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Float64 name="force.rhand.norm" valueReference="109" description="Norm of the optimal right hand task force (QP)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Float64 name="force.com.norm" valueReference="110" description="Norm of the optimal CoM task force (QP)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Float64 name="tau" valueReference="111" description="Joint torques (39), held over the control period (eq. 5)" causality="output" variability="continuous" initial="calculated" declaredType="Torque">
       <Dimension start="39"/>
     </Float64>
-    <Float64 name="q" valueReference="149" description="Configuration (46): root position in m (1-3), root orientation quaternion x, y, z, w (4-7), joint angles in rad (8-46), depth-first URDF order" causality="output" variability="continuous" initial="calculated">
+    <Float64 name="q" valueReference="150" description="Configuration (46): root position in m (1-3), root orientation quaternion x, y, z, w (4-7), joint angles in rad (8-46), depth-first URDF order" causality="output" variability="continuous" initial="calculated">
       <Dimension start="46"/>
     </Float64>
-    <Float64 name="v" valueReference="195" description="Velocity (45): root linear velocity in m/s, root frame (1-3), root angular velocity in rad/s, root frame (4-6), joint velocities in rad/s (7-45)" causality="output" variability="continuous" initial="calculated">
+    <Float64 name="v" valueReference="196" description="Velocity (45): root linear velocity in m/s, root frame (1-3), root angular velocity in rad/s, root frame (4-6), joint velocities in rad/s (7-45)" causality="output" variability="continuous" initial="calculated">
       <Dimension start="45"/>
     </Float64>
-    <Float64 name="contact.fn" valueReference="240" description="Normal force at the 8 sole corners (1-4 left, 5-8 right)" causality="output" variability="continuous" initial="calculated" declaredType="Force">
+    <Float64 name="contact.fn" valueReference="241" description="Normal force at the 8 sole corners (1-4 left, 5-8 right)" causality="output" variability="continuous" initial="calculated" declaredType="Force">
       <Dimension start="8"/>
     </Float64>
-    <Float64 name="contact.slip_max" valueReference="248" description="Largest tangential travel of a sole corner since its touchdown" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="contact.body.fn_total" valueReference="249" description="Sum of the ground's normal forces on the body other than the soles (trunk, limbs, head, hands)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
-    <Int32 name="contact.body.count" valueReference="250" description="How many of the body's collision spheres touch the ground" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="contact.depth_max" valueReference="251" description="The deepest any contact point (sole corner or sphere) is below the ground now" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Boolean name="status.fallen" valueReference="252" description="The VH has fallen: the pelvis below 0.45 m, or the body other than the soles carrying more than 20 N, for fall.duration; latched" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="status.fall_time" valueReference="253" description="When the condition that made it a fall began; -1 until status.fallen" causality="output" variability="continuous" initial="calculated" unit="s"/>
-    <Boolean name="status.com_in_domain" valueReference="254" description="The CoM is inside its admissible sphere" causality="output" variability="discrete" initial="calculated"/>
-    <Int32 name="qp.status" valueReference="255" description="QP of the control instant: 0 solved, 1 inaccurate, 2 failed (fallback: gravity compensation), 3 not run (fallen, control.relax_when_fallen)" causality="output" variability="discrete" initial="calculated"/>
-    <Boolean name="interaction.feedforward" valueReference="256" description="Take the interaction wrenches held over the coming step as known external wrenches: they enter the QP's root equilibrium (eq. 2b) and the torques (eq. 5), so a held load is compensated in the period it arrives, not only through the tasks' errors" causality="parameter" variability="tunable" initial="exact" start="false"/>
-    <Float64 name="interaction.lhand.force.x" valueReference="257" description="Force of a partner on the left hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-5e+02" max="5e+02" start="0"/>
-    <Float64 name="interaction.lhand.force.y" valueReference="258" description="Force of a partner on the left hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-5e+02" max="5e+02" start="0"/>
-    <Float64 name="interaction.lhand.force.z" valueReference="259" description="Force of a partner on the left hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-5e+02" max="5e+02" start="0"/>
-    <Float64 name="interaction.lhand.moment.x" valueReference="260" description="Moment of a partner on the left hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-1e+02" max="1e+02" start="0"/>
-    <Float64 name="interaction.lhand.moment.y" valueReference="261" description="Moment of a partner on the left hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-1e+02" max="1e+02" start="0"/>
-    <Float64 name="interaction.lhand.moment.z" valueReference="262" description="Moment of a partner on the left hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-1e+02" max="1e+02" start="0"/>
-    <Float64 name="interaction.rhand.force.x" valueReference="263" description="Force of a partner on the right hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-5e+02" max="5e+02" start="0"/>
-    <Float64 name="interaction.rhand.force.y" valueReference="264" description="Force of a partner on the right hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-5e+02" max="5e+02" start="0"/>
-    <Float64 name="interaction.rhand.force.z" valueReference="265" description="Force of a partner on the right hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-5e+02" max="5e+02" start="0"/>
-    <Float64 name="interaction.rhand.moment.x" valueReference="266" description="Moment of a partner on the right hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-1e+02" max="1e+02" start="0"/>
-    <Float64 name="interaction.rhand.moment.y" valueReference="267" description="Moment of a partner on the right hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-1e+02" max="1e+02" start="0"/>
-    <Float64 name="interaction.rhand.moment.z" valueReference="268" description="Moment of a partner on the right hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-1e+02" max="1e+02" start="0"/>
-    <Float64 name="interaction.pelvis.force.x" valueReference="269" description="Force of a partner on the pelvis, at the root frame's origin, world axes, held over the communication step (a push)" causality="input" variability="continuous" declaredType="Force" min="-1e+03" max="1e+03" start="0"/>
-    <Float64 name="interaction.pelvis.force.y" valueReference="270" description="Force of a partner on the pelvis, at the root frame's origin, world axes, held over the communication step (a push)" causality="input" variability="continuous" declaredType="Force" min="-1e+03" max="1e+03" start="0"/>
-    <Float64 name="interaction.pelvis.force.z" valueReference="271" description="Force of a partner on the pelvis, at the root frame's origin, world axes, held over the communication step (a push)" causality="input" variability="continuous" declaredType="Force" min="-1e+03" max="1e+03" start="0"/>
-    <Float64 name="lhand.vx" valueReference="272" description="Velocity of the left hand frame's origin, world axes (vx)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="lhand.vy" valueReference="273" description="Velocity of the left hand frame's origin, world axes (vy)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="lhand.vz" valueReference="274" description="Velocity of the left hand frame's origin, world axes (vz)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="lhand.rotation.x" valueReference="275" description="Orientation of the left hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (x)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="lhand.rotation.y" valueReference="276" description="Orientation of the left hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (y)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="lhand.rotation.z" valueReference="277" description="Orientation of the left hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (z)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="lhand.wx" valueReference="278" description="Angular velocity of the left hand frame, world axes (wx)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="lhand.wy" valueReference="279" description="Angular velocity of the left hand frame, world axes (wy)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="lhand.wz" valueReference="280" description="Angular velocity of the left hand frame, world axes (wz)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rhand.vx" valueReference="281" description="Velocity of the right hand frame's origin, world axes (vx)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="rhand.vy" valueReference="282" description="Velocity of the right hand frame's origin, world axes (vy)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="rhand.vz" valueReference="283" description="Velocity of the right hand frame's origin, world axes (vz)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="rhand.rotation.x" valueReference="284" description="Orientation of the right hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (x)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="rhand.rotation.y" valueReference="285" description="Orientation of the right hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (y)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="rhand.rotation.z" valueReference="286" description="Orientation of the right hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (z)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
-    <Float64 name="rhand.wx" valueReference="287" description="Angular velocity of the right hand frame, world axes (wx)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rhand.wy" valueReference="288" description="Angular velocity of the right hand frame, world axes (wy)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="rhand.wz" valueReference="289" description="Angular velocity of the right hand frame, world axes (wz)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
-    <Float64 name="pelvis.x" valueReference="290" description="Position of the root frame's origin (the pelvis), where interaction.pelvis.force acts (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="pelvis.y" valueReference="291" description="Position of the root frame's origin (the pelvis), where interaction.pelvis.force acts (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="pelvis.z" valueReference="292" description="Position of the root frame's origin (the pelvis), where interaction.pelvis.force acts (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
-    <Float64 name="pelvis.vx" valueReference="293" description="Velocity of the root frame's origin, world axes (vx)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="pelvis.vy" valueReference="294" description="Velocity of the root frame's origin, world axes (vy)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="pelvis.vz" valueReference="295" description="Velocity of the root frame's origin, world axes (vz)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="energy.port_work" valueReference="296" description="Work of every interaction input on the body since the start: the integral of F.v + M.w at the hands and F.v at the pelvis; (E + V)(t) - (E + V)(0) - actuator, contact, stop and port work = energy.balance_error" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
+    <Float64 name="contact.slip_max" valueReference="249" description="Largest tangential travel of a sole corner since its touchdown" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="contact.body.fn_total" valueReference="250" description="Sum of the ground's normal forces on the body other than the soles (trunk, limbs, head, hands)" causality="output" variability="continuous" initial="calculated" declaredType="Force"/>
+    <Int32 name="contact.body.count" valueReference="251" description="How many of the body's collision spheres touch the ground" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="contact.depth_max" valueReference="252" description="The deepest any contact point (sole corner or sphere) is below the ground now" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Boolean name="status.fallen" valueReference="253" description="The VH has fallen: the pelvis below 0.45 m, or the body other than the soles carrying more than 20 N, for fall.duration; latched" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="status.fall_time" valueReference="254" description="When the condition that made it a fall began; -1 until status.fallen" causality="output" variability="continuous" initial="calculated" unit="s"/>
+    <Boolean name="status.com_in_domain" valueReference="255" description="The CoM is inside its admissible sphere" causality="output" variability="discrete" initial="calculated"/>
+    <Int32 name="qp.status" valueReference="256" description="QP of the control instant: 0 solved, 1 inaccurate, 2 failed (fallback: gravity compensation), 3 not run (fallen, control.relax_when_fallen)" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="interaction.feedforward" valueReference="257" description="Take the interaction wrenches held over the coming step as known external wrenches: they enter the QP's root equilibrium (eq. 2b) and the torques (eq. 5), so a held load is compensated in the period it arrives, not only through the tasks' errors" causality="parameter" variability="tunable" initial="exact" start="false"/>
+    <Float64 name="interaction.lhand.force.x" valueReference="258" description="Force of a partner on the left hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-5e+02" max="5e+02" start="0"/>
+    <Float64 name="interaction.lhand.force.y" valueReference="259" description="Force of a partner on the left hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-5e+02" max="5e+02" start="0"/>
+    <Float64 name="interaction.lhand.force.z" valueReference="260" description="Force of a partner on the left hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-5e+02" max="5e+02" start="0"/>
+    <Float64 name="interaction.lhand.moment.x" valueReference="261" description="Moment of a partner on the left hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-1e+02" max="1e+02" start="0"/>
+    <Float64 name="interaction.lhand.moment.y" valueReference="262" description="Moment of a partner on the left hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-1e+02" max="1e+02" start="0"/>
+    <Float64 name="interaction.lhand.moment.z" valueReference="263" description="Moment of a partner on the left hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-1e+02" max="1e+02" start="0"/>
+    <Float64 name="interaction.rhand.force.x" valueReference="264" description="Force of a partner on the right hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-5e+02" max="5e+02" start="0"/>
+    <Float64 name="interaction.rhand.force.y" valueReference="265" description="Force of a partner on the right hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-5e+02" max="5e+02" start="0"/>
+    <Float64 name="interaction.rhand.force.z" valueReference="266" description="Force of a partner on the right hand, at its frame's origin (the hand task's point), world axes, held over the communication step" causality="input" variability="continuous" declaredType="Force" min="-5e+02" max="5e+02" start="0"/>
+    <Float64 name="interaction.rhand.moment.x" valueReference="267" description="Moment of a partner on the right hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-1e+02" max="1e+02" start="0"/>
+    <Float64 name="interaction.rhand.moment.y" valueReference="268" description="Moment of a partner on the right hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-1e+02" max="1e+02" start="0"/>
+    <Float64 name="interaction.rhand.moment.z" valueReference="269" description="Moment of a partner on the right hand, world axes, held over the communication step" causality="input" variability="continuous" declaredType="Torque" min="-1e+02" max="1e+02" start="0"/>
+    <Float64 name="interaction.pelvis.force.x" valueReference="270" description="Force of a partner on the pelvis, at the root frame's origin, world axes, held over the communication step (a push)" causality="input" variability="continuous" declaredType="Force" min="-1e+03" max="1e+03" start="0"/>
+    <Float64 name="interaction.pelvis.force.y" valueReference="271" description="Force of a partner on the pelvis, at the root frame's origin, world axes, held over the communication step (a push)" causality="input" variability="continuous" declaredType="Force" min="-1e+03" max="1e+03" start="0"/>
+    <Float64 name="interaction.pelvis.force.z" valueReference="272" description="Force of a partner on the pelvis, at the root frame's origin, world axes, held over the communication step (a push)" causality="input" variability="continuous" declaredType="Force" min="-1e+03" max="1e+03" start="0"/>
+    <Float64 name="lhand.vx" valueReference="273" description="Velocity of the left hand frame's origin, world axes (vx)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="lhand.vy" valueReference="274" description="Velocity of the left hand frame's origin, world axes (vy)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="lhand.vz" valueReference="275" description="Velocity of the left hand frame's origin, world axes (vz)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="lhand.rotation.x" valueReference="276" description="Orientation of the left hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (x)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="lhand.rotation.y" valueReference="277" description="Orientation of the left hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (y)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="lhand.rotation.z" valueReference="278" description="Orientation of the left hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (z)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="lhand.wx" valueReference="279" description="Angular velocity of the left hand frame, world axes (wx)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="lhand.wy" valueReference="280" description="Angular velocity of the left hand frame, world axes (wy)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="lhand.wz" valueReference="281" description="Angular velocity of the left hand frame, world axes (wz)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rhand.vx" valueReference="282" description="Velocity of the right hand frame's origin, world axes (vx)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="rhand.vy" valueReference="283" description="Velocity of the right hand frame's origin, world axes (vy)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="rhand.vz" valueReference="284" description="Velocity of the right hand frame's origin, world axes (vz)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="rhand.rotation.x" valueReference="285" description="Orientation of the right hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (x)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="rhand.rotation.y" valueReference="286" description="Orientation of the right hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (y)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="rhand.rotation.z" valueReference="287" description="Orientation of the right hand frame in world axes as a rotation vector r, R = exp([r]x), |r| &lt;= pi (absolute; the orientation target is relative: R^d = exp(target) R_0, R_0 the standing one) (z)" causality="output" variability="continuous" initial="calculated" unit="rad"/>
+    <Float64 name="rhand.wx" valueReference="288" description="Angular velocity of the right hand frame, world axes (wx)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rhand.wy" valueReference="289" description="Angular velocity of the right hand frame, world axes (wy)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="rhand.wz" valueReference="290" description="Angular velocity of the right hand frame, world axes (wz)" causality="output" variability="continuous" initial="calculated" unit="rad/s"/>
+    <Float64 name="pelvis.x" valueReference="291" description="Position of the root frame's origin (the pelvis), where interaction.pelvis.force acts (x)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="pelvis.y" valueReference="292" description="Position of the root frame's origin (the pelvis), where interaction.pelvis.force acts (y)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="pelvis.z" valueReference="293" description="Position of the root frame's origin (the pelvis), where interaction.pelvis.force acts (z)" causality="output" variability="continuous" initial="calculated" declaredType="Position"/>
+    <Float64 name="pelvis.vx" valueReference="294" description="Velocity of the root frame's origin, world axes (vx)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="pelvis.vy" valueReference="295" description="Velocity of the root frame's origin, world axes (vy)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="pelvis.vz" valueReference="296" description="Velocity of the root frame's origin, world axes (vz)" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="energy.port_work" valueReference="297" description="Work of every interaction input on the body since the start: the integral of F.v + M.w at the hands and F.v at the pelvis; (E + V)(t) - (E + V)(0) - actuator, contact, stop and port work = energy.balance_error" causality="output" variability="continuous" initial="calculated" declaredType="Energy"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="63" dependencies=""/>
     <Output valueReference="64" dependencies=""/>
     <Output valueReference="65" dependencies=""/>
     <Output valueReference="66" dependencies=""/>
     <Output valueReference="67" dependencies=""/>
     <Output valueReference="68" dependencies=""/>
-    <Output valueReference="69" dependencies="47 48 49"/>
-    <Output valueReference="70" dependencies=""/>
+    <Output valueReference="69" dependencies=""/>
+    <Output valueReference="70" dependencies="48 49 50"/>
     <Output valueReference="71" dependencies=""/>
     <Output valueReference="72" dependencies=""/>
     <Output valueReference="73" dependencies=""/>
     <Output valueReference="74" dependencies=""/>
     <Output valueReference="75" dependencies=""/>
     <Output valueReference="76" dependencies=""/>
-    <Output valueReference="77" dependencies="47 48 49"/>
-    <Output valueReference="78" dependencies="50 51 52 53 54 55 56 57 58 59 60 61"/>
-    <Output valueReference="79" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="80" dependencies="47 48 49"/>
-    <Output valueReference="81" dependencies="47 48 49"/>
-    <Output valueReference="82" dependencies=""/>
-    <Output valueReference="83" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="84" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="85" dependencies=""/>
-    <Output valueReference="86" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="91" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="96" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="101" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="102" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="103" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="104" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="105" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="106" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="107" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="108" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="109" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="110" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="149" dependencies=""/>
-    <Output valueReference="195" dependencies=""/>
-    <Output valueReference="240" dependencies=""/>
-    <Output valueReference="248" dependencies=""/>
+    <Output valueReference="77" dependencies=""/>
+    <Output valueReference="78" dependencies="48 49 50"/>
+    <Output valueReference="79" dependencies="51 52 53 54 55 56 57 58 59 60 61 62"/>
+    <Output valueReference="80" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="81" dependencies="48 49 50"/>
+    <Output valueReference="82" dependencies="48 49 50"/>
+    <Output valueReference="83" dependencies=""/>
+    <Output valueReference="84" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="85" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="86" dependencies=""/>
+    <Output valueReference="87" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="92" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="97" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="102" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="103" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="104" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="105" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="106" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="107" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="108" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="109" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="110" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="111" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
+    <Output valueReference="150" dependencies=""/>
+    <Output valueReference="196" dependencies=""/>
+    <Output valueReference="241" dependencies=""/>
     <Output valueReference="249" dependencies=""/>
     <Output valueReference="250" dependencies=""/>
     <Output valueReference="251" dependencies=""/>
     <Output valueReference="252" dependencies=""/>
     <Output valueReference="253" dependencies=""/>
-    <Output valueReference="254" dependencies="47 48 49"/>
-    <Output valueReference="255" dependencies="47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-    <Output valueReference="272" dependencies=""/>
+    <Output valueReference="254" dependencies=""/>
+    <Output valueReference="255" dependencies="48 49 50"/>
+    <Output valueReference="256" dependencies="48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272"/>
     <Output valueReference="273" dependencies=""/>
     <Output valueReference="274" dependencies=""/>
     <Output valueReference="275" dependencies=""/>
@@ -298,7 +298,7 @@
     <Output valueReference="294" dependencies=""/>
     <Output valueReference="295" dependencies=""/>
     <Output valueReference="296" dependencies=""/>
-    <InitialUnknown valueReference="36"/>
+    <Output valueReference="297" dependencies=""/>
     <InitialUnknown valueReference="37"/>
     <InitialUnknown valueReference="38"/>
     <InitialUnknown valueReference="39"/>
@@ -309,7 +309,7 @@
     <InitialUnknown valueReference="44"/>
     <InitialUnknown valueReference="45"/>
     <InitialUnknown valueReference="46"/>
-    <InitialUnknown valueReference="63"/>
+    <InitialUnknown valueReference="47"/>
     <InitialUnknown valueReference="64"/>
     <InitialUnknown valueReference="65"/>
     <InitialUnknown valueReference="66"/>
@@ -333,9 +333,9 @@
     <InitialUnknown valueReference="84"/>
     <InitialUnknown valueReference="85"/>
     <InitialUnknown valueReference="86"/>
-    <InitialUnknown valueReference="91"/>
-    <InitialUnknown valueReference="96"/>
-    <InitialUnknown valueReference="101"/>
+    <InitialUnknown valueReference="87"/>
+    <InitialUnknown valueReference="92"/>
+    <InitialUnknown valueReference="97"/>
     <InitialUnknown valueReference="102"/>
     <InitialUnknown valueReference="103"/>
     <InitialUnknown valueReference="104"/>
@@ -345,10 +345,10 @@
     <InitialUnknown valueReference="108"/>
     <InitialUnknown valueReference="109"/>
     <InitialUnknown valueReference="110"/>
-    <InitialUnknown valueReference="149"/>
-    <InitialUnknown valueReference="195"/>
-    <InitialUnknown valueReference="240"/>
-    <InitialUnknown valueReference="248"/>
+    <InitialUnknown valueReference="111"/>
+    <InitialUnknown valueReference="150"/>
+    <InitialUnknown valueReference="196"/>
+    <InitialUnknown valueReference="241"/>
     <InitialUnknown valueReference="249"/>
     <InitialUnknown valueReference="250"/>
     <InitialUnknown valueReference="251"/>
@@ -356,7 +356,7 @@
     <InitialUnknown valueReference="253"/>
     <InitialUnknown valueReference="254"/>
     <InitialUnknown valueReference="255"/>
-    <InitialUnknown valueReference="272"/>
+    <InitialUnknown valueReference="256"/>
     <InitialUnknown valueReference="273"/>
     <InitialUnknown valueReference="274"/>
     <InitialUnknown valueReference="275"/>
@@ -381,5 +381,6 @@
     <InitialUnknown valueReference="294"/>
     <InitialUnknown valueReference="295"/>
     <InitialUnknown valueReference="296"/>
+    <InitialUnknown valueReference="297"/>
   </ModelStructure>
 </fmiModelDescription>

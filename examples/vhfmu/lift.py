@@ -53,6 +53,8 @@ PELVIS_FORCE = tuple(f"interaction.pelvis.force.{axis}" for axis in "xyz")
 BODY_PORT_OUTPUTS = HAND_MOTION + PELVIS_MOTION + ("energy.port_work",)
 BODY_PORT_INPUTS = HAND_WRENCH + PELVIS_FORCE
 FEEDFORWARD = "interaction.feedforward"
+# The body starts holding: forearms forward, the hands (and so the box) in front of the pelvis.
+HOLD_POSE = "model.hold_pose"
 
 
 def missing_ports(md) -> list[str]:
@@ -61,10 +63,20 @@ def missing_ports(md) -> list[str]:
     return [n for n in BODY_PORT_OUTPUTS + BODY_PORT_INPUTS + (FEEDFORWARD,) if n not in names]
 
 
-def initial_hand_targets(body_md) -> dict:
-    """The hand targets' start values: the standing pose's hands (the body's default targets)."""
-    start = {v.name: v.start for v in body_md.modelVariables}
-    return {name: float(start[name]) for name in HAND_TARGETS}
+def initial_hand_targets(body_fmu: str | os.PathLike) -> dict:
+    """The hand targets at the lift's start: the hands of the body's holding pose, in front of
+    its pelvis (read from an initialization with model.hold_pose, as the FMU computes them)."""
+    from .session import read_initial_pose
+
+    pose = read_initial_pose(body_fmu, {HOLD_POSE: True})
+    return {name: float(v) for name, v in zip(HAND_TARGETS, tuple(pose.lhand) + tuple(pose.rhand))}
+
+
+def parameter_set_targets(system) -> dict:
+    """The hand targets of a lift system's parameter set (ssd_read's System): where the lift
+    starts, the one place a master and the engines take them from."""
+    parameters = system.component(BODY).parameters
+    return {name: float(parameters[name]) for name in HAND_TARGETS}
 
 
 def ramp(t: float, duration: float = LIFT_DURATION) -> float:
@@ -91,18 +103,22 @@ def lift_inputs(initial_targets: dict, height: float = LIFT_HEIGHT,
     return inputs
 
 
-def body_parameters(body_md, feedforward: bool = True) -> dict:
-    """The body's part of the parameter set: interaction feedforward on (when the FMU has the
-    parameter) and the hand targets at their start (the lift's first instant)."""
+def body_parameters(body_md, hand_targets: dict, feedforward: bool = True) -> dict:
+    """The body's part of the parameter set: the holding pose, interaction feedforward on (when
+    the FMU has the parameters) and the hand targets at their start (the lift's first
+    instant)."""
     names = {v.name for v in body_md.modelVariables}
     parameters = {}
+    if HOLD_POSE in names:
+        parameters[HOLD_POSE] = True
     if FEEDFORWARD in names:
         parameters[FEEDFORWARD] = bool(feedforward)
-    parameters.update(initial_hand_targets(body_md))
+    parameters.update(hand_targets)
     return parameters
 
 
-def build_lift_ssd(body_md, box_md, *, box_mass: float = BOX_MASS, feedforward: bool = True,
+def build_lift_ssd(body_md, box_md, hand_targets: dict, *, box_mass: float = BOX_MASS,
+                   feedforward: bool = True,
                    stop_time: float = STOP_TIME, step_size: float = STEP_SIZE,
                    box_parameters: dict | None = None):
     """(SSD tree, components, connections) of the lift system from the two model descriptions.
@@ -112,7 +128,7 @@ def build_lift_ssd(body_md, box_md, *, box_mass: float = BOX_MASS, feedforward: 
         box_parameters = LIFT_GRIP
     body = ssd_write.ComponentSpec(BODY, BODY_SOURCE,
                                    ssd_write.connectors_from_model_description(body_md),
-                                   body_parameters(body_md, feedforward))
+                                   body_parameters(body_md, hand_targets, feedforward))
     box = ssd_write.ComponentSpec(BOX, BOX_SOURCE,
                                   ssd_write.connectors_from_model_description(box_md),
                                   {"box.mass": float(box_mass), **box_parameters})
@@ -137,6 +153,6 @@ def make_lift_ssp(body_fmu: str | os.PathLike, box_fmu: str | os.PathLike,
         if not md.fmiVersion.startswith("2"):
             raise ValueError(f"{path}: FMI {md.fmiVersion}; the SSP takes the FMI 2.0 FMUs "
                              "(libcosim and Ecos load FMI 2.0)")
-    tree, _, _ = build_lift_ssd(body_md, box_md, **options)
+    tree, _, _ = build_lift_ssd(body_md, box_md, initial_hand_targets(body_fmu), **options)
     return ssd_write.write_ssp(out, ssd_write.ssd_bytes(tree),
                                {BODY_SOURCE: body_fmu, BOX_SOURCE: box_fmu})

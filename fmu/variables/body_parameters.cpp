@@ -1,5 +1,5 @@
-// The body: its URDF (a String parameter), and what the FMU computes from it before a run
-// (calculated parameters: the mass, the shoulder height, the standing pose's CoM and hands).
+// The body: its URDF (a String parameter), its start pose, and what the FMU computes from it before
+// a run (calculated parameters: the mass, the shoulder height, the standing pose's CoM and hands).
 #include <string>
 
 #include "fmu/variables/areas.hpp"
@@ -19,6 +19,12 @@ void addBodyParameters(Builder& b) {
                      std::to_string(kMaxUrdfBytes >> 20) +
                      " MiB (no FIFO or device); empty: the URDF in the FMU's resources";
   b.table.push_back(urdf);
+  b.add("model.hold_pose", VariableType::kBoolean, Causality::kParameter, Variability::kFixed,
+        "Start with the forearms forward, the hands in front of the pelvis at belly height (the "
+        "pose that holds a box in both hands: shoulders 0.2 rad, elbows 1.1 rad flexed), in "
+        "static equilibrium at t = 0; false: arms down, the paper's scenarios' start. The hand "
+        "targets the master does not set follow the pose")
+      .boolean = [](F& f, int) -> bool& { return f.hold_pose; };
 
   // Calculated parameters: the body and its standing pose.
   b.calculated(

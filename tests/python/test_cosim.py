@@ -80,8 +80,8 @@ def lift_ssp(fmu_file, box_fmu_file, box_md, tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def lift_targets(md):
-    return lift.lift_inputs(lift.initial_hand_targets(md))
+def lift_targets(lift_ssp):
+    return lift.lift_inputs(lift.parameter_set_targets(ssd_read.read_system(lift_ssp)))
 
 
 @pytest.fixture(scope="module")
@@ -123,7 +123,7 @@ def _aligned(a, b):
 # 1, 2. The SSD
 
 
-def test_ssd_validates_against_the_ssp_schemas(lift_ssp, md, box_md):
+def test_ssd_validates_against_the_ssp_schemas(lift_ssp, md, box_md, fmu_file):
     import fmpy.ssp.ssd as fmpy_ssd
 
     ssd = fmpy_ssd.read_ssd(str(lift_ssp), validate=True)
@@ -163,7 +163,9 @@ def test_ssd_validates_against_the_ssp_schemas(lift_ssp, md, box_md):
     system = ssd_read.read_system(lift_ssp)
     assert system.component(lift.BOX).parameters == {"box.mass": lift.BOX_MASS, **lift.LIFT_GRIP}
     body = system.component(lift.BODY).parameters
-    assert {k: body[k] for k in lift.HAND_TARGETS} == lift.initial_hand_targets(md)
+    assert {k: body[k] for k in lift.HAND_TARGETS} == lift.initial_hand_targets(fmu_file)
+    assert body[lift.HOLD_POSE] is True
+    assert body["target.lhand.x"] > 0.3  # the holding pose: the hands in front of the pelvis
     if lift.FEEDFORWARD in {v.name for v in md.modelVariables}:
         assert body[lift.FEEDFORWARD] is True
 
