@@ -48,7 +48,7 @@ RUN_FILES = {True: "constrained", False: "unconstrained"}
 def parse_args(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("scenario", choices=vhfmu.SCENARIOS + ("push",))
+    parser.add_argument("scenario", choices=vhfmu.SCENARIOS + ("push", "lift"))
     parser.add_argument("--no-constraint", action="store_true",
                         help="run only without the motion constraint")
     parser.add_argument("--duration", type=float, default=10.0, help="simulated time, s (10)")
@@ -58,6 +58,14 @@ def parse_args(argv):
     parser.add_argument("--fmu", help="the FMU (default $VH_FMU or build/fmu/VirtualHuman.fmu)")
     parser.add_argument("--no-html", action="store_true",
                         help="do not write the 3-D replay page <scenario>.html")
+    lift_group = parser.add_argument_group(
+        "lift (S6): the body and the Box FMU coupled by the Python master (examples/cosim.py)")
+    lift_group.add_argument("--box-fmu", help="the partner (default build/fmu/Box.fmu next to "
+                                              "the body's FMU)")
+    lift_group.add_argument("--box-mass", type=float, default=5.0, help="kg (5)")
+    lift_group.add_argument("--step", type=float, default=1e-3,
+                            help="the master's communication step, s (0.001)")
+    lift_group.add_argument("--algorithm", choices=("jacobi", "gauss-seidel"), default="jacobi")
     push = parser.add_argument_group("push (S7): a horizontal force on the pelvis, standing")
     push.add_argument("--force", type=float, default=vhfmu.DEFAULT_PUSH_FORCE,
                       help=f"N ({vhfmu.DEFAULT_PUSH_FORCE:g})")
@@ -156,6 +164,98 @@ def plot_push(runs: dict, push: "vhfmu.Push", path: Path):
     plt.close(fig)
 
 
+def plot_lift(runs: dict, path: Path):
+    """S6: the box's height, the grip forces on the hands, the CoM's distance from its target
+    against the sphere's radius, and the port work of both units, with and without the body's
+    interaction feedforward."""
+    fig, axes = plt.subplots(4, 1, figsize=(7, 9.5), sharex=True)
+    for feedforward, result in runs.items():
+        body, box = result.data["body"], result.data["box"]
+        style = "-" if feedforward else "--"
+        label = "with feedforward" if feedforward else "without feedforward"
+        axes[0].plot(box["time"], box["box.z"] - box["box.z"][0], style, color="tab:brown",
+                     label=f"box, {label}")
+        axes[0].plot(body["time"], body["lhand.z"] - body["lhand.z"][0], style, color="tab:blue",
+                     lw=0.8, label=f"left hand, {label}")
+        for hand, colour in (("lhand", "tab:blue"), ("rhand", "tab:red")):
+            grip = np.sqrt(sum(box[f"interaction.{hand}.force.{a}"] ** 2 for a in "xyz"))
+            axes[1].plot(box["time"], grip, style, color=colour, label=f"{hand}, {label}")
+        axes[2].plot(body["time"], body["com.distance"], style, color="tab:green", label=label)
+        axes[3].plot(body["time"], body["energy.port_work"], style, color="tab:red",
+                     label=f"body, {label}")
+        axes[3].plot(box["time"], box["energy.port_work"], style, color="tab:brown",
+                     label=f"box, {label}")
+        axes[3].plot(body["time"], body["energy.port_work"] + box["energy.port_work"], style,
+                     color="k", lw=0.8, label=f"sum, {label}")
+    radius = next(iter(runs.values())).data["body"]["domain.radius"][0] \
+        if "domain.radius" in next(iter(runs.values())).data["body"].dtype.names else 0.05
+    axes[2].axhline(radius, color="k", ls=":", label=f"sphere radius ({radius:g} m)")
+    result = next(iter(runs.values()))
+    axes[0].set(ylabel="rise (m)", title=f"lift: the box in both hands, hand targets +0.2 m over "
+                                         f"2 s ({result.algorithm}, {1e3 * result.step_size:g} ms)")
+    axes[1].set(ylabel="grip force on hand (N)")
+    axes[2].set(ylabel="|CoM - target| (m)")
+    axes[3].set(ylabel="port work (J)", xlabel="time (s)")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def run_lift(args, fmu) -> int:
+    """S6 through the Python master: the lift system (body + Box FMU, coupled by name) with and
+    without the body's interaction feedforward; CSVs, the figure and the replay page."""
+    from vhfmu import cosim_master, lift, ssd_read
+
+    box_fmu = Path(args.box_fmu) if args.box_fmu else Path(fmu).with_name("Box.fmu")
+    if not box_fmu.is_file():
+        print(f"run_scenario: the partner FMU {box_fmu} does not exist (--box-fmu)",
+              file=sys.stderr)
+        return 1
+    ssp = lift.make_lift_ssp(fmu, box_fmu, args.out / "lift.ssp", box_mass=args.box_mass)
+    system = ssd_read.read_system(ssp)
+    inputs = lift.lift_inputs(lift.parameter_set_targets(system))
+    runs = {}
+    for feedforward in (True, False):
+        master = cosim_master.CosimMaster(system, step_size=args.step, algorithm=args.algorithm,
+                                          inputs=inputs,
+                                          parameters={lift.BODY: {lift.FEEDFORWARD: feedforward}})
+        result = master.run(args.duration, vhfmu.OUTPUT_INTERVAL)
+        runs[feedforward] = result
+        tag = "feedforward" if feedforward else "no_feedforward"
+        for unit, data in result.data.items():
+            vhfmu.write_csv(args.out / f"lift_{tag}_{unit}.csv", data)
+        body, box = result.data["body"], result.data["box"]
+        print(f"lift, {'with' if feedforward else 'without'} feedforward: {args.duration:g} s in "
+              f"{result.wall_time:.1f} s ({args.duration / result.wall_time:.1f}x real time); "
+              f"box rose {box['box.z'][-1] - box['box.z'][0]:.3f} m; CoM at most "
+              f"{1e3 * np.max(body['com.distance']):.1f} mm from its target; "
+              f"{'fell' if body['status.fallen'].any() else 'did not fall'}; port work body "
+              f"{body['energy.port_work'][-1]:.3f} J, box {box['energy.port_work'][-1]:.3f} J")
+    plot_lift(runs, args.out / "lift_box.png")
+    print(f"figure: {args.out / 'lift_box.png'}; CSVs: {args.out}/lift_*_{{body,box}}.csv")
+    if not args.no_html:
+        page = args.out / "lift.html"
+        body = runs[True].data["body"]
+        box = runs[True].data["box"]
+        box_md = vhfmu.model_description(box_fmu)
+        start = {v.name: v.start for v in box_md.modelVariables}
+        size = tuple(float(start[f"box.size.{a}"]) for a in "xyz")
+        replayed = [("with feedforward", {n: body[n] for n in body.dtype.names}, "feedforward")]
+        partners = [{"kind": "box", "series": {n: box[n] for n in box.dtype.names},
+                     "size": size, "run": 0}]
+        try:
+            written = vhfmu.write_replay_page(page, vhfmu.urdf_source(fmu), replayed,
+                                              "lift (S6)", partners=partners)
+        except vhfmu.ViewerBundleError as e:
+            print(f"run_scenario: {e}", file=sys.stderr)
+            return 1
+        print(f"3-D replay: {page} ({written / 1e6:.1f} MB)")
+    return 0
+
+
 def snapshot_rows(data, instants) -> list:
     """Row indices of the samples nearest to each instant (clipped to the run's end)."""
     times = np.asarray(data["time"])
@@ -251,6 +351,12 @@ def main(argv=None) -> int:
         return 2
 
     args.out.mkdir(parents=True, exist_ok=True)
+    if args.scenario == "lift":
+        try:
+            return run_lift(args, fmu)
+        except vhfmu.FmuRunError as e:
+            print(f"run_scenario: the FMU failed: {e}", file=sys.stderr)
+            return 1
     push = args.scenario == "push"
     try:
         pose = vhfmu.read_initial_pose(fmu, parameters)

@@ -444,3 +444,48 @@ def test_command_line_runs_an_ssp_and_a_directory(lift_ssp, fmu_file, box_fmu_fi
         assert summary["t_end"] == pytest.approx(0.2)
         assert sorted(p.name for p in out.iterdir()) == ["body.csv", "box.csv"]
         assert len((out / "box.csv").read_text().splitlines()) == 1 + 21
+
+
+def test_feedforward_carries_the_box_within_the_domain(ports, runs, lift_ssp, lift_targets):
+    """S6 with and without the body's interaction feedforward (Jacobi, 1 ms, 5 s): with it the
+    CoM stays in its sphere and the hands follow their rising targets; without it the grip
+    wrench is met only through the tasks' errors, and the hands sink under the box."""
+    with_ff = runs("jacobi", 1)
+    without = cosim_master.CosimMaster(lift_ssp, step_size=1e-3, inputs=lift_targets,
+                                       parameters={lift.BODY: {lift.FEEDFORWARD: False}}
+                                       ).run(DURATION, 0.01)
+
+    def tracking_error(result):
+        body = result.data[lift.BODY]
+        errors = [np.hypot.reduce([body[f"target.{h}.{a}"] - body[f"{h}.{a}"] for a in "xyz"])
+                  for h in ("lhand", "rhand")]
+        return float(np.max(errors))
+
+    errors = {True: tracking_error(with_ff), False: tracking_error(without)}
+    com = {True: float(np.max(with_ff.data[lift.BODY]["com.distance"])),
+           False: float(np.max(without.data[lift.BODY]["com.distance"]))}
+    print(f"\nS6: hand tracking error at most {1e3 * errors[True]:.1f} mm with feedforward, "
+          f"{1e3 * errors[False]:.1f} mm without; CoM at most {1e3 * com[True]:.1f} mm and "
+          f"{1e3 * com[False]:.1f} mm from its target")
+    radius = float(with_ff.data[lift.BODY]["domain.radius"][0]) \
+        if "domain.radius" in with_ff.data[lift.BODY].dtype.names else 0.05
+    assert com[True] < radius
+    assert errors[True] < 0.5 * errors[False]
+    assert not with_ff.data[lift.BODY]["status.fallen"].any()
+
+
+def test_run_scenario_lift_writes_both_units_and_the_page(ports, fmu_file, box_fmu_file, tmp_path):
+    """run_scenario.py lift: the master's runs with and without feedforward, their CSVs, the
+    figure and the replay page with the box."""
+    import subprocess
+
+    done = subprocess.run([sys.executable, str(EXAMPLES / "run_scenario.py"), "lift", "--fmu",
+                           str(fmu_file), "--box-fmu", str(box_fmu_file), "--duration", "0.5",
+                           "--out", str(tmp_path)], capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr
+    for tag in ("feedforward", "no_feedforward"):
+        for unit in ("body", "box"):
+            assert (tmp_path / f"lift_{tag}_{unit}.csv").is_file()
+    assert (tmp_path / "lift_box.png").is_file()
+    page = (tmp_path / "lift.html").read_text()
+    assert '"box"' in page  # the partner drawn (its data: tests/python/test_replay_page.py)
