@@ -5,6 +5,9 @@
     .venv/bin/python examples/cosim.py build/ssp/lift.ssp --step 0.001 --algorithm jacobi \
         --stop-time 5 --output-interval 0.01 --out out/lift
 
+With a `body` and a `box` component it also writes the 3-D replay page DIR/system.html (the body
+with its box; --no-html skips it).
+
 For the lift system (a component `body`), the hand targets rise 0.20 m over 2 s (S6 `lift`,
 vhfmu.lift); --no-lift keeps them at the parameter set's values. --set COMPONENT.NAME=VALUE
 overrides a parameter (e.g. --set box.box.mass=0), --fmu COMPONENT=PATH runs another FMU for a
@@ -60,6 +63,8 @@ def main(argv=None) -> int:
     parser.add_argument("--out", default="out/cosim", help="directory of the CSVs")
     parser.add_argument("--set", action="append", default=[], metavar="COMPONENT.NAME=VALUE")
     parser.add_argument("--fmu", action="append", default=[], metavar="COMPONENT=PATH")
+    parser.add_argument("--no-html", action="store_true",
+                        help="do not write the 3-D replay page system.html (body and box)")
     parser.add_argument("--no-lift", action="store_true",
                         help="no time-varying hand targets for a `body` component")
     parser.add_argument("--inputs", metavar="CSV",
@@ -85,6 +90,19 @@ def main(argv=None) -> int:
                                       fmus=fmus)
     result = master.run(args.stop_time, args.output_interval)
     paths = cosim_master.write_results(result, args.out)
+    if {lift.BODY, lift.BOX} <= set(result.data) and not args.no_html:
+        # The body and its box on the 3-D replay page (needs the viewer: scripts/setup.sh).
+        from vhfmu.replay_page import ViewerBundleError
+
+        body, box = result.data[lift.BODY], result.data[lift.BOX]
+        page = Path(args.out) / "system.html"
+        try:
+            lift.write_lift_page(page, master.units[lift.BODY].path, master.units[lift.BOX].path,
+                                 [(lift.BODY, {n: body[n] for n in body.dtype.names}, "body")],
+                                 {n: box[n] for n in box.dtype.names}, Path(args.system).name)
+            paths.append(page)
+        except ViewerBundleError as e:
+            print(f"cosim: no replay page: {e}", file=sys.stderr)
     summary = dict(result.summary, step=args.step, algorithm=args.algorithm,
                    wall_time_s=round(result.wall_time, 3), csv=[str(p) for p in paths])
     print(json.dumps(summary, indent=2))

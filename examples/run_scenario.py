@@ -238,17 +238,11 @@ def run_lift(args, fmu) -> int:
     print(f"figure: {args.out / 'lift_box.png'}; CSVs: {args.out}/lift_*_{{body,box}}.csv")
     if not args.no_html:
         page = args.out / "lift.html"
-        body = runs[True].data["body"]
-        box = runs[True].data["box"]
-        box_md = vhfmu.model_description(box_fmu)
-        start = {v.name: v.start for v in box_md.modelVariables}
-        size = tuple(float(start[f"box.size.{a}"]) for a in "xyz")
+        body, box = runs[True].data["body"], runs[True].data["box"]
         replayed = [("with feedforward", {n: body[n] for n in body.dtype.names}, "feedforward")]
-        partners = [{"kind": "box", "series": {n: box[n] for n in box.dtype.names},
-                     "size": size, "run": 0}]
         try:
-            written = vhfmu.write_replay_page(page, vhfmu.urdf_source(fmu), replayed,
-                                              "lift (S6)", partners=partners)
+            written = lift.write_lift_page(page, fmu, box_fmu, replayed,
+                                           {n: box[n] for n in box.dtype.names}, "lift (S6)")
         except vhfmu.ViewerBundleError as e:
             print(f"run_scenario: {e}", file=sys.stderr)
             return 1

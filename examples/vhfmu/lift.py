@@ -156,3 +156,18 @@ def make_lift_ssp(body_fmu: str | os.PathLike, box_fmu: str | os.PathLike,
     tree, _, _ = build_lift_ssd(body_md, box_md, initial_hand_targets(body_fmu), **options)
     return ssd_write.write_ssp(out, ssd_write.ssd_bytes(tree),
                                {BODY_SOURCE: body_fmu, BOX_SOURCE: box_fmu})
+
+
+def write_lift_page(page: str | os.PathLike, body_fmu: str | os.PathLike,
+                    box_fmu: str | os.PathLike, runs, box_series: dict, title: str) -> int:
+    """The 3-D replay page of a lift: `runs` as write_replay_page takes them (label, body
+    columns, source), the box (`box_series`, its columns) drawn with the first, at the size
+    Box.fmu declares. Returns the page's size in bytes (ViewerBundleError if the viewer is not
+    built)."""
+    from .fmu_file import model_description, urdf_source
+    from .replay_page import write_replay_page
+
+    start = {v.name: v.start for v in model_description(box_fmu).modelVariables}
+    size = tuple(float(start[f"box.size.{a}"]) for a in "xyz")
+    partners = [{"kind": "box", "series": box_series, "size": size, "run": 0}]
+    return write_replay_page(page, urdf_source(body_fmu), runs, title, partners=partners)

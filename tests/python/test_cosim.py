@@ -426,7 +426,7 @@ def test_fmi3_units_give_the_fmi2_numbers(ports, runs, lift_ssp, lift_targets, f
 
 def test_command_line_runs_an_ssp_and_a_directory(lift_ssp, fmu_file, box_fmu_file, tmp_path):
     """make_lift_ssp.py writes the system as a directory too; cosim.py runs either and writes
-    one CSV per unit and the summary as JSON."""
+    one CSV per unit, the replay page of the body with its box, and the summary as JSON."""
     import json
     import subprocess
 
@@ -442,7 +442,8 @@ def test_command_line_runs_an_ssp_and_a_directory(lift_ssp, fmu_file, box_fmu_fi
                                "--out", str(out)], check=True, capture_output=True, text=True)
         summary = json.loads(done.stdout)
         assert summary["t_end"] == pytest.approx(0.2)
-        assert sorted(p.name for p in out.iterdir()) == ["body.csv", "box.csv"]
+        assert sorted(p.name for p in out.iterdir()) == ["body.csv", "box.csv", "system.html"]
+        assert str(out / "system.html") in summary["csv"]  # listed with the files written
         assert len((out / "box.csv").read_text().splitlines()) == 1 + 21
 
 
