@@ -37,6 +37,7 @@ void ClosedLoop::reset() {
   inputs_.interaction = InteractionWrenches();
   hold_start_time_ = 0.0;
   hold_start_state_ = initial_state_;
+  hold_start_step_ = 0.0;
   // Seed the warm start and the fallback's "last feasible" contact forces with the standing
   // solution (all targets at the initial pose), so that a QP failure in the very first period
   // still falls back to forces that carry the weight.
@@ -83,17 +84,20 @@ const ControllerOutput& ClosedLoop::control(const ControllerTargets& targets,
   return output_;
 }
 
-void ClosedLoop::holdPlantInputs() {
-  simulator_.hold(inputs_);
+void ClosedLoop::holdPlantInputs(double initial_step) {
+  simulator_.hold(inputs_, initial_step);
   hold_start_time_ = simulator_.time();
   hold_start_state_ = simulator_.state();
+  hold_start_step_ = initial_step;
 }
 
 void ClosedLoop::setInteraction(const InteractionWrenches& wrenches) {
   if (wrenches == inputs_.interaction) return;
   inputs_.interaction = wrenches;
   // Before the first control instant the plant's inputs are held by control() itself.
-  if (period_index_ >= 0) holdPlantInputs();
+  // Only the wrench jumps here, and the body moves on as it did: CVODE restarts with its last
+  // step rather than from its own (far smaller) estimate.
+  if (period_index_ >= 0) holdPlantInputs(simulator_.stats().last_step);
 }
 
 void ClosedLoop::holdControllerOutput() {
@@ -119,6 +123,7 @@ void ClosedLoop::visitMemory(Archive& a, Self& self) {
   a("loop.period_start_state", self.period_start_state_);
   a("loop.hold_start_time", self.hold_start_time_);
   a("loop.hold_start_state", self.hold_start_state_);
+  a("loop.hold_start_step", self.hold_start_step_);
   a("loop.interaction.lhand", self.inputs_.interaction.lhand);
   a("loop.interaction.rhand", self.inputs_.interaction.rhand);
   a("loop.interaction.pelvis_force", self.inputs_.interaction.pelvis_force);
@@ -193,7 +198,8 @@ void ClosedLoop::restore(SnapshotReader& archive) {
       (period_index_ >= 0 && !(time >= periodStart() - slack && time <= periodEnd() + slack)) ||
       (period_index_ < 0 && time != 0.0) || !period_start_state_.allFinite() ||
       !hold_start_state_.allFinite() || hold_start_state_.size() != period_start_state_.size() ||
-      !(hold_start_time_ <= time + slack) ||
+      !(hold_start_time_ <= time + slack) || !(hold_start_step_ >= 0.0) ||
+      !std::isfinite(hold_start_step_) ||
       (period_index_ >= 0 && !(hold_start_time_ >= periodStart() - slack)) ||
       !output_.tau.allFinite() || !inputs_.interaction.allFinite())
     throw SnapshotError("the state is inconsistent: t = " + std::to_string(time) +
@@ -206,7 +212,7 @@ void ClosedLoop::restore(SnapshotReader& archive) {
   // its restored memory alone.
   holdControllerOutput();
   const double start = hold_start_time_;
-  simulator_.restartAt(start, hold_start_state_, inputs_);
+  simulator_.restartAt(start, hold_start_state_, inputs_, hold_start_step_);
   if (time > start) {
     const IntegrationStatus replay = simulator_.integrate(time, periodEnd());
     if (!replay.ok || simulator_.time() != time)

@@ -72,7 +72,7 @@ class ClosedLoop {
   // The plant's inputs for the controller's output that holds now.
   void holdControllerOutput();
   // Holds the plant's inputs from the current state on (CVODE restarts there).
-  void holdPlantInputs();
+  void holdPlantInputs(double initial_step = 0.0);
 
   PlantSimulator simulator_;
   Eigen::VectorXd initial_state_;
@@ -86,6 +86,7 @@ class ClosedLoop {
   // wrenches within the period): a restored state replays from here, as CVODE restarted here.
   double hold_start_time_ = 0.0;
   Eigen::VectorXd hold_start_state_;
+  double hold_start_step_ = 0.0;  // CVODE's first step there (0: its estimate)
   // The warm start the period's first control() started from, for a recomputation.
   Eigen::VectorXd warm_start_, warm_start_feasible_;
   Eigen::VectorXi warm_working_set_;

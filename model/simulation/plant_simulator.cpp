@@ -62,7 +62,7 @@ void PlantSimulator::reset(double t0, const Eigen::Ref<const Eigen::VectorXd>& y
   evaluate();
 }
 
-void PlantSimulator::hold(const PlantInputs& inputs) {
+void PlantSimulator::hold(const PlantInputs& inputs, double initial_step) {
   ode_.beginPeriod();
   // A jump in the inputs is a discontinuity of f: CVODE's BDF history across it fails the error
   // test down to the minimum step (measured: tests/benchmarks/plant_benchmark.cpp), so CVODE
@@ -77,20 +77,21 @@ void PlantSimulator::hold(const PlantInputs& inputs) {
                     changed(inputs.servo_damping, inputs_.servo_damping) ||
                     inputs.interaction != inputs_.interaction;
   if (options_.reinit_each_advance || (jump && !options_.continue_through_jumps)) {
-    restartAt(integrator_.time(), y_, inputs);
+    restartAt(integrator_.time(), y_, inputs, initial_step);
   } else {
     copyInputs(inputs);
   }
 }
 
 void PlantSimulator::restartAt(double t, const Eigen::Ref<const Eigen::VectorXd>& y,
-                               const PlantInputs& inputs) {
+                               const PlantInputs& inputs, double initial_step) {
   ode_.beginPeriod();
   copyInputs(inputs);
   y_ = y;
   evaluated_ = false;
-  integrator_.setInitialStep(
-      0.0);  // CVODE's estimate: a hint from the last step measured no faster
+  // 0: CVODE's estimate. At a control instant (the torques jump) a hint from the last step
+  // measured no faster; where only a partner's wrench changed the caller may give one.
+  integrator_.setInitialStep(initial_step);
   integrator_.reset(t, y_);
 }
 

@@ -45,13 +45,15 @@ class PlantSimulator {
   }
   // The inputs held from the current state on (a control instant). CVODE restarts here if they
   // jump (or always, with reinit_each_advance).
-  void hold(const PlantInputs& inputs);
+  // `initial_step`: CVODE's first step after a restart here (0: its own estimate).
+  void hold(const PlantInputs& inputs, double initial_step = 0.0);
   // Integrates towards t_stop, the end of the stretch of held inputs, and stops at
   // t_out <= t_stop; intermediate stops do not change the steps CVODE takes.
   IntegrationStatus integrate(double t_out, double t_stop);
   // Restarts CVODE at (t, y) with these inputs held, keeping the energy reference and the
   // balance monitor (a restored snapshot replays its period from here).
-  void restartAt(double t, const Eigen::Ref<const Eigen::VectorXd>& y, const PlantInputs& inputs);
+  void restartAt(double t, const Eigen::Ref<const Eigen::VectorXd>& y, const PlantInputs& inputs,
+                 double initial_step = 0.0);
 
   const Plant& plant() const { return plant_; }
   const Eigen::VectorXd& state() const { return y_; }

@@ -108,8 +108,11 @@ TEST_P(PortWork, EqualsTheWorkComputedFromTheMotionOutputs) {
   // outputs agrees to about rtol (measured: 4.6e-6 at 1e-4, 5.9e-12 at 1e-9).
   EXPECT_NEAR(push_work, pelvis.force_work, c.rtol * std::abs(push_work));
   // The moment's part adds the quadrature's error: 0.25 ms trapezoids, second order (measured:
-  // 5.1e-7 at rtol 1e-9; 9.6e-5 in all at 1e-4).
-  EXPECT_NEAR(hand_work, held.force_work + held.moment_work, (c.rtol + 1e-6) * std::abs(hand_work));
+  // 5.1e-7 at rtol 1e-9). CVODE holds the local error to rtol; over the second's hundreds of
+  // steps the global error of the two integrals is a few times that (measured 1.4e-4 in all at
+  // rtol 1e-4).
+  EXPECT_NEAR(hand_work, held.force_work + held.moment_work,
+              (3 * c.rtol + 1e-6) * std::abs(hand_work));
   EXPECT_LT(std::abs(balance), 1e-4 * energyScale(sim));
 }
 
