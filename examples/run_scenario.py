@@ -164,7 +164,7 @@ def plot_push(runs: dict, push: "vhfmu.Push", path: Path):
     plt.close(fig)
 
 
-def plot_lift(runs: dict, path: Path):
+def plot_lift(runs: dict, radius: float, path: Path):
     """S6: the box's height, the grip forces on the hands, the CoM's distance from its target
     against the sphere's radius, and the port work of both units, with and without the body's
     interaction feedforward."""
@@ -187,8 +187,6 @@ def plot_lift(runs: dict, path: Path):
                      label=f"box, {label}")
         axes[3].plot(body["time"], body["energy.port_work"] + box["energy.port_work"], style,
                      color="k", lw=0.8, label=f"sum, {label}")
-    radius = next(iter(runs.values())).data["body"]["domain.radius"][0] \
-        if "domain.radius" in next(iter(runs.values())).data["body"].dtype.names else 0.05
     axes[2].axhline(radius, color="k", ls=":", label=f"sphere radius ({radius:g} m)")
     result = next(iter(runs.values()))
     axes[0].set(ylabel="rise (m)", title=f"lift: the box in both hands, hand targets +0.2 m over "
@@ -234,7 +232,7 @@ def run_lift(args, fmu) -> int:
               f"{1e3 * np.max(body['com.distance']):.1f} mm from its target; "
               f"{'fell' if body['status.fallen'].any() else 'did not fall'}; port work body "
               f"{body['energy.port_work'][-1]:.3f} J, box {box['energy.port_work'][-1]:.3f} J")
-    plot_lift(runs, args.out / "lift_box.png")
+    plot_lift(runs, lift.domain_radius(system), args.out / "lift_box.png")
     print(f"figure: {args.out / 'lift_box.png'}; CSVs: {args.out}/lift_*_{{body,box}}.csv")
     if not args.no_html:
         page = args.out / "lift.html"

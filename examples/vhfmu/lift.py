@@ -72,6 +72,18 @@ def initial_hand_targets(body_fmu: str | os.PathLike) -> dict:
     return {name: float(v) for name, v in zip(HAND_TARGETS, tuple(pose.lhand) + tuple(pose.rhand))}
 
 
+def domain_radius(system) -> float:
+    """The body's admissible sphere radius in a lift system: the parameter set's, else the body
+    FMU's start value (the master records outputs and inputs, not parameters)."""
+    from .fmu_file import model_description
+
+    body = system.component(BODY)
+    if "domain.radius" in body.parameters:
+        return float(body.parameters["domain.radius"])
+    start = {v.name: v.start for v in model_description(body.path).modelVariables}
+    return float(start["domain.radius"])
+
+
 def parameter_set_targets(system) -> dict:
     """The hand targets of a lift system's parameter set (ssd_read's System): where the lift
     starts, the one place a master and the engines take them from."""

@@ -468,8 +468,8 @@ def test_feedforward_carries_the_box_within_the_domain(ports, runs, lift_ssp, li
     print(f"\nS6: hand tracking error at most {1e3 * errors[True]:.1f} mm with feedforward, "
           f"{1e3 * errors[False]:.1f} mm without; CoM at most {1e3 * com[True]:.1f} mm and "
           f"{1e3 * com[False]:.1f} mm from its target")
-    radius = float(with_ff.data[lift.BODY]["domain.radius"][0]) \
-        if "domain.radius" in with_ff.data[lift.BODY].dtype.names else 0.05
+    radius = lift.domain_radius(ssd_read.read_system(lift_ssp))
+    assert radius > 0.0
     assert com[True] < radius
     assert errors[True] < 0.5 * errors[False]
     assert not with_ff.data[lift.BODY]["status.fallen"].any()
