@@ -51,16 +51,23 @@ class OfflineBrowser:
             self.blocked.append(url)
             route.abort()
 
-    def open(self, path: Path, timeout_ms: float = 30000):
+    def open(self, path: Path, timeout_ms: float = 30000, fake_clock: bool = False):
         """(page, seconds from navigation to the viewer's first frame) for a page that sets
-        document.body.dataset.ready once it has drawn."""
+        document.body.dataset.ready once it has drawn. With `fake_clock`, the page runs on
+        Playwright's clock from its first script on: its time (requestAnimationFrame, timers,
+        performance.now) moves, once the page is ready, only by page.clock.run_for. The clock
+        is the browser context's: every page this browser opens later runs on it too."""
         page = self.context.new_page()
         page.on("console", lambda m: self.errors.append(f"console: {m.text}")
                 if m.type == "error" else None)
         page.on("pageerror", lambda e: self.errors.append(f"pageerror: {e}"))
         start = time.perf_counter()
+        if fake_clock:
+            page.clock.install()
         page.goto(path.resolve().as_uri())
         page.wait_for_function("document.body.dataset.ready === '1'", timeout=timeout_ms)
+        if fake_clock:  # the clock flows until it is paused, a second ahead of the page's time
+            page.clock.pause_at(page.evaluate("Date.now()") + 1000)
         return page, time.perf_counter() - start
 
     def close(self):

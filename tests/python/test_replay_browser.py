@@ -245,22 +245,31 @@ def test_replay_of_csvs_a_run_that_ended_early_and_one_run_shown(browser, s1_run
         page.close()
 
 
-def test_play_runs_at_the_chosen_speed_and_pause_stops(page):
-    """Play at 4x for a moment: the slider moves forward, by at most 4 x the wall time that
-    passed (a loaded machine draws fewer frames, never more time); pause holds it."""
-    import time as clock
+def test_play_runs_at_the_chosen_speed_and_pause_stops(browser, s1_run):
+    """Play at 4x for 400 ms of the page's clock: the slider moves 4 x 0.4 s forward (less the
+    first frame, which only starts the count); pause holds it. The page runs on Playwright's
+    fake clock, so a loaded machine neither draws fewer frames nor lets the play reach the end
+    of the run before the pause."""
+    on_fake_clock = OfflineBrowser(browser.playwright)  # its own context: its own clock
+    try:
+        page, _ = on_fake_clock.open(s1_run[0] / "front.html", fake_clock=True)
+        played_at_4x(page)
+        assert on_fake_clock.errors == [] and on_fake_clock.blocked == []
+    finally:
+        on_fake_clock.close()
 
+
+def played_at_4x(page):
     page.select_option("#speed", "4")
-    start = clock.perf_counter()
     page.click("#play")
-    page.wait_for_timeout(400)
+    assert page.inner_text("#play") == "Pause"
+    page.clock.run_for(400)
     page.click("#play")
-    elapsed = clock.perf_counter() - start
     assert page.inner_text("#play") == "Play"
     played = float(page.input_value("#time"))
-    assert 0.0 < played <= 4.0 * elapsed
-    page.wait_for_timeout(200)
-    next_frames(page)
+    frame = 0.02  # s: a frame of the fake clock's requestAnimationFrame (16 ms), and margin
+    assert 4.0 * (0.4 - 2 * frame) <= played <= 4.0 * 0.4
+    page.clock.run_for(200)
     assert float(page.input_value("#time")) == played
     # The readout: the last output instant at or before the time played (the slider shows
     # that time rounded to its 10 ms step).
