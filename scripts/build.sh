@@ -6,7 +6,16 @@ dir=$1
 shift
 mkdir -p "$root/$dir"
 log="$root/$dir/build.log"
-if ! { cmake -S "$root" -B "$root/$dir" -G Ninja "$@" && cmake --build "$root/$dir" -- -j2; } >"$log" 2>&1; then
+# ccache, when there: compiled objects are kept in its cache outside the clone (~/.cache/ccache),
+# keyed by the preprocessed source and the flags, with paths taken relative to the clone (base
+# dir, no hashed working directory), so that a fresh clone on the same machine rebuilds only what
+# changed.
+launcher=()
+if command -v ccache >/dev/null; then
+  export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=true
+  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+if ! { cmake -S "$root" -B "$root/$dir" -G Ninja "${launcher[@]}" "$@" && cmake --build "$root/$dir" -- -j2; } >"$log" 2>&1; then
   cat "$log"
   echo "build of $dir failed" >&2
   exit 1

@@ -10,7 +10,7 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 # libtbb12: the binary of Ecos (ecospy, one of the engines that run examples/ssp/lift.ssp) links it
-debian_packages=(cmake ninja-build g++ patch zip unzip libeigen3-dev libsundials-dev
+debian_packages=(cmake ninja-build g++ ccache patch zip unzip libeigen3-dev libsundials-dev
   liburdfdom-headers-dev libgtest-dev clang-format mmdebstrap chromium libtbb12)
 sudo_cmd=()
 [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
