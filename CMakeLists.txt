@@ -15,6 +15,10 @@ endif()
 option(VH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VH_BUILD_TESTS "Build the tests" ON)
 option(VH_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# A tree of one target platform's FMU binaries (a cross build, cmake/toolchains/zig.cmake): the
+# shared libraries only. The FMUs are packed from the native tree's model descriptions and
+# resources with every platform's binaries (scripts/package.sh).
+option(VH_FMU_BINARIES_ONLY "Build only the FMU binaries (no model description, tests, tools)" OFF)
 
 # Warnings on, and errors: a new warning fails the build.
 add_compile_options(-Wall -Wextra -Wpedantic -Werror)
@@ -38,6 +42,10 @@ endfunction()
 add_subdirectory(model)
 add_subdirectory(solver)
 add_subdirectory(fmu)
+add_subdirectory(tests/platforms)
+if(VH_FMU_BINARIES_ONLY)
+  return()
+endif()
 add_subdirectory(modelDescription)
 add_subdirectory(examples)
 if(VH_BUILD_TESTS)

@@ -25,9 +25,13 @@ vh_debian_source(urdfdom_root urdfdom-3.0.1-1
   urdfdom_3.0.1.orig.tar.xz 1483b56c22c40ffd2e083fb74fbf02716ec7790f6ea692ad26d476fe776f2aac
   urdfdom_3.0.1-1.debian.tar.xz 3652a2ad85a39fc9c97f368a377c1690333f38e599d3c3eaedf46c50ba55790d)
 
-# Only for the check that it is there: its imported target's include directory is /usr/include,
-# which the compiler searches anyway (after the source trees above, which must come first).
+# Its headers are in /usr/include, which a cross compiler must not search (the host's C library
+# is there): they are copied into the build tree, whose copy every build includes.
 find_package(urdfdom_headers 1.0 REQUIRED CONFIG)
+set(urdfdom_headers_copy "${CMAKE_BINARY_DIR}/_deps/urdfdom_headers-include")
+foreach(folder urdf_exception urdf_model urdf_model_state urdf_sensor urdf_world)
+  file(COPY "${urdfdom_headers_INCLUDE_DIRS}/${folder}" DESTINATION "${urdfdom_headers_copy}")
+endforeach()
 
 # Their code, their warnings: not shown (-w), so not errors in our -Werror build; their headers
 # are system headers for our code. Hidden symbols: the libraries mark their API with
@@ -64,7 +68,8 @@ foreach(name pose model link joint)
   list(APPEND urdfdom_sources "${urdfdom_root}/urdf_parser/src/${name}.cpp")
 endforeach()
 add_library(vh_urdfdom_model STATIC ${urdfdom_sources})
-target_include_directories(vh_urdfdom_model SYSTEM PUBLIC ${urdfdom_root}/urdf_parser/include)
+target_include_directories(vh_urdfdom_model SYSTEM PUBLIC ${urdfdom_root}/urdf_parser/include
+  ${urdfdom_headers_copy})
 target_compile_definitions(vh_urdfdom_model PUBLIC URDFDOM_STATIC)
 target_link_libraries(vh_urdfdom_model PUBLIC vh_tinyxml PRIVATE vh_console_bridge)
 vh_third_party_library(vh_urdfdom_model)

@@ -2,7 +2,8 @@
 # it: the variable table and the instance (a static library the tests and the model description
 # writer link too); then the FMI 2.0 layer: the shared library VirtualHuman.so and the packed
 # FMU; the FMI 3.0 layer: fmi3/CMakeLists.txt; the box, a second unit: box/CMakeLists.txt.
-add_library(vh_fmu_core STATIC core/component.cpp core/model_description_text.cpp)
+add_library(vh_fmu_core STATIC core/component.cpp core/model_description_text.cpp
+  core/native_path.cpp)
 target_include_directories(vh_fmu_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(vh_fmu_core PUBLIC vh_snapshot)
 
@@ -23,20 +24,30 @@ target_compile_definitions(vh_fmu_interface PRIVATE VH_VERSION="${PROJECT_VERSIO
 
 # A binary of one FMI layer for one unit (its library, which defines instantiateComponent): only
 # that version's functions are exported (its symbol map).
-# Everything else is linked in and hidden: the C++ runtime (libstdc++, libgcc), SUNDIALS, DAQP,
-# NLopt, urdfdom, console_bridge and TinyXML (static; see cmake/), so that the binary needs nothing
-# beyond glibc and an FMU ships no other library. runtime_release.cpp frees the static C++
-# runtime's emergency exception pool when the library is unloaded.
+# Everything else is linked in and hidden: the C++ runtime (libstdc++ and libgcc with g++, LLVM's
+# libc++ with Zig's clang), SUNDIALS, DAQP, NLopt, urdfdom, console_bridge and TinyXML (static; see
+# cmake/), so that the binary needs nothing beyond glibc and an FMU ships no other library. runtime_release.cpp frees the static libstdc++'s
+# emergency exception pool when the library is unloaded.
 function(vh_fmu_binary target output_name glue symbol_map unit)
-  add_library(${target} SHARED ${glue} ${CMAKE_SOURCE_DIR}/fmu/runtime_release.cpp)
+  add_library(${target} SHARED ${glue})
   target_link_libraries(${target} PRIVATE ${unit})
   set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${output_name}
     LINK_DEPENDS ${symbol_map})
+  if(WIN32)
+    # A DLL exports what fmi{2,3}_abi.h marks __declspec(dllexport), nothing else; Zig links the
+    # C++ runtime (LLVM's libc++) and mingw-w64's C runtime statically.
+    return()
+  endif()
   target_link_options(${target} PRIVATE -Wl,--version-script=${symbol_map} -Wl,--exclude-libs,ALL)
-  if(NOT VH_SANITIZE)
+  if(VH_SANITIZE)
+    return()
+  endif()
+  target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # libstdc++'s own vtables refer to __cxa_pure_virtual weakly, which alone would leave it for a
     # host's C++ runtime to supply: --undefined links libstdc++'s definition in (hidden) as well.
-    target_link_options(${target} PRIVATE -static-libstdc++ -static-libgcc -Wl,--no-undefined
+    target_sources(${target} PRIVATE ${CMAKE_SOURCE_DIR}/fmu/runtime_release.cpp)
+    target_link_options(${target} PRIVATE -static-libstdc++ -static-libgcc
       -Wl,--undefined=__cxa_pure_virtual)
   endif()
 endfunction()
@@ -44,6 +55,7 @@ endfunction()
 vh_fmu_binary(VirtualHuman VirtualHuman fmi2/fmi2_functions.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/fmi2/exported_symbols.map vh_fmu_interface)
 
+if(NOT VH_FMU_BINARIES_ONLY)
 set(fmu_dir ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman)
 set(fmu_file ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman.fmu)
 add_custom_command(OUTPUT ${fmu_file}
@@ -62,6 +74,8 @@ add_custom_command(OUTPUT ${fmu_file}
   COMMENT "Packing VirtualHuman.fmu"
   VERBATIM)
 add_custom_target(VirtualHuman_fmu ALL DEPENDS ${fmu_file})
+
+endif()
 
 # The FMI 3.0 FMU, from the same core and the shipped libraries above.
 add_subdirectory(fmi3)

@@ -6,8 +6,10 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
-bash scripts/setup.sh
-bash scripts/build.sh build -DCMAKE_BUILD_TYPE=Release
+bash scripts/setup_main.sh
+# Only what the job runs: the model's summary and the FMI 2.0 FMU (the tests build the rest).
+bash scripts/build.sh build -DCMAKE_BUILD_TYPE=Release -DVH_BUILD_TESTS=OFF \
+  -DVH_BUILD_BENCHMARKS=OFF -- vh_model_summary VirtualHuman_fmu
 ./build/examples/vh_model_summary
 echo "running S1 (front), 10 s, with and without the constraint, through build/fmu/VirtualHuman.fmu ..."
 .venv/bin/python examples/run_scenario.py front --fmu build/fmu/VirtualHuman.fmu --out out

@@ -7,7 +7,7 @@ cd "$root"
 bash scripts/setup.sh
 echo "== format (clang-format, .clang-format)"
 git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror
-bash scripts/build.sh build -DCMAKE_BUILD_TYPE=Release
+bash scripts/build.sh build -DCMAKE_BUILD_TYPE=Release -DVH_BUILD_TESTS=ON -DVH_BUILD_BENCHMARKS=ON
 bash scripts/build.sh build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
   -DVH_SANITIZE=ON -DVH_BUILD_BENCHMARKS=OFF
 echo "== C++ tests (release)"

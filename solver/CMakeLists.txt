@@ -1,6 +1,12 @@
 # Numerical engines: CVODE time integration, the least-distance QP through DAQP (the default) or
 # NLopt's SLSQP.
-find_package(SUNDIALS 6.4 REQUIRED CONFIG)
+# The host's SUNDIALS (Debian's libsundials-dev) for the host; built from the same sources for
+# any other target (cmake/sundials.cmake).
+if(CMAKE_CROSSCOMPILING)
+  include(${CMAKE_SOURCE_DIR}/cmake/sundials.cmake)
+else()
+  find_package(SUNDIALS 6.4 REQUIRED CONFIG)
+endif()
 include(${CMAKE_SOURCE_DIR}/cmake/nlopt.cmake)
 include(${CMAKE_SOURCE_DIR}/cmake/daqp.cmake)
 

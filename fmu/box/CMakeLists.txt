@@ -14,6 +14,9 @@ vh_fmu_binary(Box_fmi3 Box ${CMAKE_SOURCE_DIR}/fmu/fmi3/fmi3_functions.cpp
 set_target_properties(Box_fmi3 PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fmi3)
 
 # Each FMU: modelDescription.xml from the table, the binary, the documentation.
+if(VH_FMU_BINARIES_ONLY)
+  return()
+endif()
 function(vh_box_fmu_package target binary fmu_file platform flag)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/${target})
   add_custom_command(OUTPUT ${fmu_file}

@@ -11,7 +11,12 @@
 extern "C" {
 #endif
 
+/* A DLL exports what is marked for export; an ELF library what has default visibility. */
+#ifdef _WIN32
+#define VH_FMI2_EXPORT __declspec(dllexport)
+#else
 #define VH_FMI2_EXPORT __attribute__((visibility("default")))
+#endif
 
 typedef void* fmi2Component;
 typedef void* fmi2ComponentEnvironment;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fmu/core/component.hpp"
+#include "fmu/core/native_path.hpp"
 #include "fmu/fmi2/fmi2_abi.h"
 
 namespace {
@@ -105,8 +106,9 @@ std::string resourceDirectory(const char* uri, std::string& directory) {
     decoded += static_cast<char>(high * 16 + low);
     i += 2;
   }
-  while (decoded.size() > 1 && decoded.back() == '/') decoded.pop_back();
-  directory = decoded;
+  directory = vh::fmu::withoutTrailingSeparators(vh::fmu::nativePathOfUriPath(decoded));
+  if (!vh::fmu::isAbsoluteNativePath(directory))
+    return "fmuResourceLocation does not give an absolute path (file:///...)";
   return "";
 }
 

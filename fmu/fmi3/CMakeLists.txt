@@ -3,6 +3,9 @@
 vh_fmu_binary(VirtualHuman_fmi3 VirtualHuman ${CMAKE_CURRENT_SOURCE_DIR}/fmi3_functions.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.map vh_fmu_interface)
 
+if(VH_FMU_BINARIES_ONLY)
+  return()
+endif()
 set(fmu3_dir ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman)
 set(fmu3_file ${CMAKE_BINARY_DIR}/fmu/VirtualHuman-fmi3.fmu)
 set(fmu3_binaries ${fmu3_dir}/binaries/x86_64-linux)

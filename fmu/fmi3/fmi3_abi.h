@@ -13,7 +13,12 @@
 extern "C" {
 #endif
 
+/* A DLL exports what is marked for export; an ELF library what has default visibility. */
+#ifdef _WIN32
+#define VH_FMI3_EXPORT __declspec(dllexport)
+#else
 #define VH_FMI3_EXPORT __attribute__((visibility("default")))
+#endif
 
 typedef void* fmi3Instance;
 typedef void* fmi3InstanceEnvironment;

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "fmu/core/component.hpp"
+#include "fmu/core/native_path.hpp"
 #include "fmu/fmi3/fmi3_abi.h"
 
 namespace {
@@ -139,9 +140,9 @@ fmi3Instance instantiate(fmi3String instanceName, fmi3String token, fmi3String r
     return nullptr;
   }
   // FMI 3.0 gives a native path (with a trailing separator), not a URI as FMI 2.0 does.
-  std::string directory = resourcePath ? resourcePath : "";
-  while (directory.size() > 1 && directory.back() == '/') directory.pop_back();
-  if (directory.empty() || directory[0] != '/') {
+  const std::string directory =
+      vh::fmu::withoutTrailingSeparators(resourcePath ? resourcePath : "");
+  if (!vh::fmu::isAbsoluteNativePath(directory)) {
     logWithoutInstance(environment, log,
                        std::string(function) + ": resourcePath '" +
                            (resourcePath ? resourcePath : "NULL") +

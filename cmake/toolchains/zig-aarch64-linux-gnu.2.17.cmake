@@ -1,0 +1,3 @@
+# Linux aarch64, glibc 2.17 at most, with Zig's clang (zig.cmake).
+set(VH_ZIG_TARGET aarch64-linux-gnu.2.17)
+include(${CMAKE_CURRENT_LIST_DIR}/zig.cmake)
