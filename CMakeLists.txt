@@ -37,6 +37,8 @@ endfunction()
 
 add_subdirectory(model)
 add_subdirectory(solver)
+# What each FMU's documentation/licenses/ holds (after solver/: NLopt's and DAQP's source trees).
+include(${CMAKE_SOURCE_DIR}/cmake/license_table.cmake)
 add_subdirectory(fmu)
 add_subdirectory(modelDescription)
 add_subdirectory(examples)

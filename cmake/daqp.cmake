@@ -21,6 +21,8 @@ set(daqp_root "${CMAKE_BINARY_DIR}/_deps/daqp-${VH_DAQP_VERSION}")
 if(NOT EXISTS "${daqp_root}/csrc/src/api.c")
   file(ARCHIVE_EXTRACT INPUT "${VH_DAQP_ARCHIVE}" DESTINATION "${CMAKE_BINARY_DIR}/_deps")
 endif()
+# For the license table (cmake/license_table.cmake, read in the top directory).
+set(VH_DAQP_ROOT "${daqp_root}" CACHE INTERNAL "DAQP's extracted sdist")
 
 # Every source: daqp_solve dispatches to branch and bound, the proximal and AVI solvers, the
 # hierarchical solver and the equality elimination, even if the controller's QP uses none.

@@ -26,12 +26,17 @@ target_compile_definitions(vh_fmu_interface PRIVATE VH_VERSION="${PROJECT_VERSIO
 # Everything else is linked in and hidden: the C++ runtime (libstdc++, libgcc), SUNDIALS, DAQP,
 # NLopt, urdfdom, console_bridge and TinyXML (static; see cmake/), so that the binary needs nothing
 # beyond glibc and an FMU ships no other library. runtime_release.cpp frees the static C++
-# runtime's emergency exception pool when the library is unloaded.
+# runtime's emergency exception pool when the library is unloaded. The linker writes a link map
+# (<target>.map: every archive member and object the binary holds), which
+# tests/python/test_fmu_licenses.py checks against the license table (cmake/license_table.cmake:
+# <unit> names the unit's components there).
 function(vh_fmu_binary target output_name glue symbol_map unit)
   add_library(${target} SHARED ${glue} ${CMAKE_SOURCE_DIR}/fmu/runtime_release.cpp)
   target_link_libraries(${target} PRIVATE ${unit})
+  set(link_map ${CMAKE_CURRENT_BINARY_DIR}/${target}.map)
   set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${output_name}
-    LINK_DEPENDS ${symbol_map})
+    LINK_DEPENDS ${symbol_map} VH_UNIT ${unit} VH_LINK_MAP ${link_map})
+  target_link_options(${target} PRIVATE -Wl,-Map=${link_map})
   target_link_options(${target} PRIVATE -Wl,--version-script=${symbol_map} -Wl,--exclude-libs,ALL)
   if(NOT VH_SANITIZE)
     # libstdc++'s own vtables refer to __cxa_pure_virtual weakly, which alone would leave it for a
@@ -46,6 +51,7 @@ vh_fmu_binary(VirtualHuman VirtualHuman fmi2/fmi2_functions.cpp
 
 set(fmu_dir ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman)
 set(fmu_file ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman.fmu)
+vh_fmu_licenses(VirtualHuman ${fmu_file} licenses)
 add_custom_command(OUTPUT ${fmu_file}
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${fmu_dir} ${fmu_file}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${fmu_dir}/binaries/linux64 ${fmu_dir}/resources
@@ -55,10 +61,11 @@ add_custom_command(OUTPUT ${fmu_file}
   COMMAND ${CMAKE_COMMAND} -E copy ${VH_URDF} ${fmu_dir}/resources/virtual_human.urdf
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/documentation/index.html
     ${fmu_dir}/documentation/index.html
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${licenses_DIR} ${fmu_dir}/documentation/licenses
   COMMAND cd ${fmu_dir} && zip -q -r -X ${fmu_file} modelDescription.xml binaries resources
     documentation
   DEPENDS VirtualHuman vh_write_model_description ${VH_URDF}
-    ${CMAKE_CURRENT_SOURCE_DIR}/documentation/index.html
+    ${CMAKE_CURRENT_SOURCE_DIR}/documentation/index.html ${licenses}
   COMMENT "Packing VirtualHuman.fmu"
   VERBATIM)
 add_custom_target(VirtualHuman_fmu ALL DEPENDS ${fmu_file})

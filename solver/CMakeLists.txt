@@ -32,8 +32,8 @@ set_source_files_properties(daqp_engine.cpp PROPERTIES COMPILE_OPTIONS "${VH_DAQ
 target_include_directories(vh_solver PUBLIC ${CMAKE_SOURCE_DIR})
 # SUNDIALS is public so that callers can compare IntegrationStatus::flag with CV_* constants.
 target_link_libraries(vh_solver PUBLIC Eigen3::Eigen ${VH_SUNDIALS_LIBRARIES})
-# NLopt, static (cmake/nlopt.cmake). Public so that callers can compare QpResult::engine_code with
-# the NLOPT_* constants.
-target_link_libraries(vh_solver PUBLIC NLopt::nlopt)
+# NLopt's SLSQP, static (cmake/nlopt.cmake). Public so that callers can compare
+# QpResult::engine_code with the NLOPT_* constants.
+target_link_libraries(vh_solver PUBLIC vh_nlopt)
 # DAQP is linked statically (its static library goes along wherever vh_solver is linked).
 target_link_libraries(vh_solver PRIVATE vh_daqp)

@@ -13,9 +13,11 @@ vh_fmu_binary(Box_fmi3 Box ${CMAKE_SOURCE_DIR}/fmu/fmi3/fmi3_functions.cpp
 # Both are Box.so (the modelIdentifier): the FMI 3.0 one in a directory of its own.
 set_target_properties(Box_fmi3 PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fmi3)
 
-# Each FMU: modelDescription.xml from the table, the binary, the documentation.
+# Each FMU: modelDescription.xml from the table, the binary, the documentation (with the licenses
+# of what the binary holds).
 function(vh_box_fmu_package target binary fmu_file platform flag)
   set(dir ${CMAKE_CURRENT_BINARY_DIR}/${target})
+  vh_fmu_licenses(${binary} ${fmu_file} licenses)
   add_custom_command(OUTPUT ${fmu_file}
     COMMAND ${CMAKE_COMMAND} -E rm -rf ${dir} ${fmu_file}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${dir}/binaries/${platform} ${dir}/documentation
@@ -23,9 +25,10 @@ function(vh_box_fmu_package target binary fmu_file platform flag)
     COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:${binary}> ${dir}/binaries/${platform}/
     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/documentation/index.html
       ${dir}/documentation/index.html
+    COMMAND ${CMAKE_COMMAND} -E copy_directory ${licenses_DIR} ${dir}/documentation/licenses
     COMMAND cd ${dir} && zip -q -r -X ${fmu_file} modelDescription.xml binaries documentation
     DEPENDS ${binary} vh_write_box_model_description
-      ${CMAKE_CURRENT_SOURCE_DIR}/documentation/index.html
+      ${CMAKE_CURRENT_SOURCE_DIR}/documentation/index.html ${licenses}
     COMMENT "Packing ${fmu_file}"
     VERBATIM)
   add_custom_target(${target} ALL DEPENDS ${fmu_file})
