@@ -48,11 +48,11 @@ if(NOT nlopt_have STREQUAL nlopt_stamp_text)
   file(WRITE "${nlopt_stamp}" "${nlopt_stamp_text}")
 endif()
 
-# The API (without f77api.c: no Fortran), the utilities, SLSQP. The linker takes from the archive
-# only the members that are referenced (the link map lists them).
+# The API (without f77api.c: no Fortran), the utilities SLSQP and the API use (not sobolseq,
+# redblack, qsort_r, rescale: only the algorithms not built use them), SLSQP.
 set(nlopt_sources)
-foreach(name api/general api/options api/optimize api/deprecated util/mt19937ar util/sobolseq
-    util/timer util/stop util/redblack util/qsort_r util/rescale algs/slsqp/slsqp)
+foreach(name api/general api/options api/optimize api/deprecated util/mt19937ar util/timer
+    util/stop algs/slsqp/slsqp)
   list(APPEND nlopt_sources "${nlopt_root}/src/${name}.c")
 endforeach()
 add_library(vh_nlopt STATIC ${nlopt_sources} ${CMAKE_SOURCE_DIR}/cmake/nlopt_unbuilt_algorithms.c)
