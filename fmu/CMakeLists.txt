@@ -26,13 +26,18 @@ target_compile_definitions(vh_fmu_interface PRIVATE VH_VERSION="${PROJECT_VERSIO
 # that version's functions are exported (its symbol map).
 # Everything else is linked in and hidden: the C++ runtime (libstdc++ and libgcc with g++, LLVM's
 # libc++ with Zig's clang), SUNDIALS, DAQP, NLopt, urdfdom, console_bridge and TinyXML (static; see
-# cmake/), so that the binary needs nothing beyond glibc and an FMU ships no other library. runtime_release.cpp frees the static libstdc++'s
-# emergency exception pool when the library is unloaded.
+# cmake/), so that the binary needs nothing beyond glibc and an FMU ships no other library.
+# runtime_release.cpp frees the static libstdc++'s emergency exception pool when the library is
+# unloaded. The linker writes a link map (<target>.map: every archive member and object the binary
+# holds), which tests/python/test_fmu_licenses.py checks against the license table
+# (cmake/license_table.cmake: <unit> names the unit's components there).
 function(vh_fmu_binary target output_name glue symbol_map unit)
   add_library(${target} SHARED ${glue})
   target_link_libraries(${target} PRIVATE ${unit})
+  set(link_map ${CMAKE_CURRENT_BINARY_DIR}/${target}.map)
   set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${output_name}
-    LINK_DEPENDS ${symbol_map})
+    LINK_DEPENDS ${symbol_map} VH_UNIT ${unit} VH_LINK_MAP ${link_map})
+  target_link_options(${target} PRIVATE -Wl,-Map=${link_map})
   if(WIN32)
     # A DLL exports what fmi{2,3}_abi.h marks __declspec(dllexport), nothing else; Zig links the
     # C++ runtime (LLVM's libc++) and mingw-w64's C runtime statically.
@@ -58,6 +63,7 @@ vh_fmu_binary(VirtualHuman VirtualHuman fmi2/fmi2_functions.cpp
 if(NOT VH_FMU_BINARIES_ONLY)
 set(fmu_dir ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman)
 set(fmu_file ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman.fmu)
+vh_fmu_licenses(VirtualHuman ${fmu_file} licenses)
 add_custom_command(OUTPUT ${fmu_file}
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${fmu_dir} ${fmu_file}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${fmu_dir}/binaries/linux64 ${fmu_dir}/resources
@@ -67,10 +73,11 @@ add_custom_command(OUTPUT ${fmu_file}
   COMMAND ${CMAKE_COMMAND} -E copy ${VH_URDF} ${fmu_dir}/resources/virtual_human.urdf
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/documentation/index.html
     ${fmu_dir}/documentation/index.html
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${licenses_DIR} ${fmu_dir}/documentation/licenses
   COMMAND cd ${fmu_dir} && zip -q -r -X ${fmu_file} modelDescription.xml binaries resources
     documentation
   DEPENDS VirtualHuman vh_write_model_description ${VH_URDF}
-    ${CMAKE_CURRENT_SOURCE_DIR}/documentation/index.html
+    ${CMAKE_CURRENT_SOURCE_DIR}/documentation/index.html ${licenses}
   COMMENT "Packing VirtualHuman.fmu"
   VERBATIM)
 add_custom_target(VirtualHuman_fmu ALL DEPENDS ${fmu_file})
