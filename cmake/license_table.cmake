@@ -61,8 +61,34 @@ vh_license_component(gcc-runtime SPDX "GPL-3.0-or-later WITH GCC-exception-3.1" 
 vh_license_component(glibc SPDX LGPL-2.1-or-later KIND linked
   ARCHIVES libc_nonshared.a OBJECTS crti.o crtn.o
   TEXTS LGPL-2.1 /usr/share/common-licenses/LGPL-2.1 copyright /usr/share/doc/libc6/copyright)
+# Zig's clang (cmake/toolchains/zig.cmake): LLVM's libc++, libc++abi and libunwind and Zig's own
+# compiler_rt, built by zig from the sources its wheel ships, with their license files there;
+# glibc's startup objects (Linux) or mingw-w64's C runtime and import libraries (Windows), from
+# the same wheel.
+if(VH_ZIG)
+  get_filename_component(zig_dir "${VH_ZIG}" DIRECTORY)
+  vh_license_component(llvm-runtime SPDX "Apache-2.0 WITH LLVM-exception" KIND linked
+    ARCHIVES libc++.a libc++abi.a libunwind.a
+    TEXTS libcxx-LICENSE.TXT ${zig_dir}/lib/libcxx/LICENSE.TXT
+      libcxxabi-LICENSE.TXT ${zig_dir}/lib/libcxxabi/LICENSE.TXT
+      libunwind-LICENSE.TXT ${zig_dir}/lib/libunwind/LICENSE.TXT)
+  vh_license_component(zig-compiler-rt SPDX MIT KIND linked ARCHIVES libcompiler_rt.a
+    TEXTS LICENSE ${zig_dir}/LICENSE)
+  vh_license_component(mingw-w64 SPDX "ZPL-2.1 AND MIT AND BSD-3-Clause AND public domain"
+    KIND linked ARCHIVES libmingw32.a libmingwex.a libmoldname.a libucrt.a libucrtbase.a
+      libkernel32.a libntdll.a libadvapi32.a libbcrypt.a libmsvcrt.a
+    OBJECTS crt2.obj dllcrt2.obj crt2.o dllcrt2.o
+    TEXTS COPYING ${zig_dir}/lib/libc/mingw/COPYING)
+  vh_license_component(glibc-zig SPDX LGPL-2.1-or-later KIND linked
+    ARCHIVES libc_nonshared.a OBJECTS crti.o crtn.o
+    TEXTS LICENSES ${zig_dir}/lib/libc/glibc/LICENSES LGPL-2.1 /usr/share/common-licenses/LGPL-2.1)
+endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   set(VH_TOOLCHAIN_LICENSE_COMPONENTS gcc-runtime glibc)
+elseif(VH_ZIG AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  set(VH_TOOLCHAIN_LICENSE_COMPONENTS llvm-runtime zig-compiler-rt glibc-zig)
+elseif(VH_ZIG AND CMAKE_SYSTEM_NAME STREQUAL "Windows")
+  set(VH_TOOLCHAIN_LICENSE_COMPONENTS llvm-runtime zig-compiler-rt mingw-w64)
 else()
   message(FATAL_ERROR "cmake/license_table.cmake has no runtime for ${CMAKE_CXX_COMPILER_ID} on "
     "${CMAKE_SYSTEM_NAME}: add its components and VH_TOOLCHAIN_LICENSE_COMPONENTS")

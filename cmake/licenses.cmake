@@ -158,3 +158,11 @@ ${table_json}
   set(${var} ${stamp} PARENT_SCOPE)
   set(${var}_DIR ${dir} PARENT_SCOPE)
 endfunction()
+
+# vh_binary_licenses(<binary target> <FMU name>): in a tree of one platform's binaries only
+# (VH_FMU_BINARIES_ONLY), the license folder and manifest of what <binary target> holds, staged as
+# part of the build, for scripts/pack_fmus.py to put into the FMU <FMU name> beside the binary.
+function(vh_binary_licenses binary fmu_name)
+  vh_fmu_licenses(${binary} ${CMAKE_BINARY_DIR}/${fmu_name} staged)
+  add_custom_target(${binary}_licenses ALL DEPENDS ${staged})
+endfunction()

@@ -34,16 +34,26 @@ target_compile_definitions(vh_fmu_interface PRIVATE VH_VERSION="${PROJECT_VERSIO
 function(vh_fmu_binary target output_name glue symbol_map unit)
   add_library(${target} SHARED ${glue})
   target_link_libraries(${target} PRIVATE ${unit})
-  set(link_map ${CMAKE_CURRENT_BINARY_DIR}/${target}.map)
+  # Zig's linker writes no map: the license table's list of its runtime stands for it there.
+  set(link_map "")
+  if(VH_ZIG)
+    # Zig keeps the debug information of its runtime (~90 MB): the shipped binary is stripped.
+    target_link_options(${target} PRIVATE -s)
+  else()
+    set(link_map ${CMAKE_CURRENT_BINARY_DIR}/${target}.map)
+    target_link_options(${target} PRIVATE -Wl,-Map=${link_map})
+  endif()
   set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${output_name}
-    LINK_DEPENDS ${symbol_map} VH_UNIT ${unit} VH_LINK_MAP ${link_map})
-  target_link_options(${target} PRIVATE -Wl,-Map=${link_map})
+    LINK_DEPENDS ${symbol_map} VH_UNIT ${unit} VH_LINK_MAP "${link_map}")
   if(WIN32)
     # A DLL exports what fmi{2,3}_abi.h marks __declspec(dllexport), nothing else; Zig links the
     # C++ runtime (LLVM's libc++) and mingw-w64's C runtime statically.
     return()
   endif()
-  target_link_options(${target} PRIVATE -Wl,--version-script=${symbol_map} -Wl,--exclude-libs,ALL)
+  # The symbol map leaves only the FMI functions global; --exclude-libs (GNU ld) also keeps the
+  # archives' own symbols out of the table of exports, which Zig's linker does not take.
+  target_link_options(${target} PRIVATE -Wl,--version-script=${symbol_map}
+    $<$<NOT:$<BOOL:${VH_ZIG}>>:-Wl,--exclude-libs,ALL>)
   if(VH_SANITIZE)
     return()
   endif()
@@ -60,7 +70,9 @@ endfunction()
 vh_fmu_binary(VirtualHuman VirtualHuman fmi2/fmi2_functions.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/fmi2/exported_symbols.map vh_fmu_interface)
 
-if(NOT VH_FMU_BINARIES_ONLY)
+if(VH_FMU_BINARIES_ONLY)
+  vh_binary_licenses(VirtualHuman VirtualHuman.fmu)
+else()
 set(fmu_dir ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman)
 set(fmu_file ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman.fmu)
 vh_fmu_licenses(VirtualHuman ${fmu_file} licenses)

@@ -39,7 +39,7 @@ void linearConstraint(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, unsign
 }  // namespace
 
 SlsqpEngine::SlsqpEngine(int n, int m_eq, int m_in, const QpOptions& options)
-    : n_(n), shifted_(n, m_eq, m_in), z_(n) {
+    : shifted_(n, m_eq, m_in), z_(n) {
   opt_ = nlopt_create(NLOPT_LD_SLSQP, static_cast<unsigned>(n));
   if (opt_ == nullptr) throw std::runtime_error("LeastDistanceQpSolver: nlopt_create failed");
   try {

@@ -40,7 +40,6 @@ class SlsqpEngine final : public LeastDistanceQpEngine {
   static void inequalities(unsigned m, double* result, unsigned dimension, const double* x,
                            double* grad, void* data);
 
-  const int n_;
   nlopt_opt_s* opt_ = nullptr;
   const QpProblem* problem_ = nullptr;  // during solve(), for the callbacks
   ShiftedQp shifted_;

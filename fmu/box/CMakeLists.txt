@@ -17,6 +17,8 @@ set_target_properties(Box_fmi3 PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRE
 # Each FMU: modelDescription.xml from the table, the binary, the documentation (with the licenses
 # of what the binary holds).
 if(VH_FMU_BINARIES_ONLY)
+  vh_binary_licenses(Box Box.fmu)
+  vh_binary_licenses(Box_fmi3 Box-fmi3.fmu)
   return()
 endif()
 function(vh_box_fmu_package target binary fmu_file platform flag)

@@ -11,11 +11,13 @@ bool isSeparator(char ch) {
 #endif
 }
 
+#ifdef _WIN32
 bool startsWithDrive(const std::string& path, std::size_t at) {
   if (path.size() < at + 2 || path[at + 1] != ':') return false;
   const char letter = path[at];
   return (letter >= 'A' && letter <= 'Z') || (letter >= 'a' && letter <= 'z');
 }
+#endif
 
 std::size_t rootLength(const std::string& path) {
 #ifdef _WIN32

@@ -4,6 +4,7 @@ vh_fmu_binary(VirtualHuman_fmi3 VirtualHuman ${CMAKE_CURRENT_SOURCE_DIR}/fmi3_fu
   ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.map vh_fmu_interface)
 
 if(VH_FMU_BINARIES_ONLY)
+  vh_binary_licenses(VirtualHuman_fmi3 VirtualHuman-fmi3.fmu)
   return()
 endif()
 set(fmu3_dir ${CMAKE_CURRENT_BINARY_DIR}/VirtualHuman)

@@ -135,8 +135,9 @@ static void fmi2_log(void* env, const char* name, fmi2Status status, const char*
   va_end(args);
 }
 
-#define LOAD(type, name)                                                     \
-  type name = (type)symbol(library, #name);                                  \
+/* name##Fn is the function's pointer type (typedefs below: a macro argument holds no commas). */
+#define LOAD(name)                                   \
+  name##Fn name = (name##Fn)symbol(library, #name); \
   if (!name) return fail("%s does not export %s", plan->binary, #name)
 #define CHECK(call)                                             \
   do {                                                          \
@@ -144,19 +145,29 @@ static void fmi2_log(void* env, const char* name, fmi2Status status, const char*
     if (status_ > 1) return fail("%s returned %d", #call, status_); \
   } while (0)
 
+typedef fmi2Component (*fmi2InstantiateFn)(const char*, int, const char*, const char*,
+                                           const fmi2Callbacks*, int, int);
+typedef fmi2Status (*fmi2SetupExperimentFn)(fmi2Component, int, double, double, int, double);
+typedef fmi2Status (*fmi2EnterInitializationModeFn)(fmi2Component);
+typedef fmi2Status (*fmi2ExitInitializationModeFn)(fmi2Component);
+typedef fmi2Status (*fmi2SetRealFn)(fmi2Component, const unsigned int*, size_t, const double*);
+typedef fmi2Status (*fmi2SetBooleanFn)(fmi2Component, const unsigned int*, size_t, const int*);
+typedef fmi2Status (*fmi2GetRealFn)(fmi2Component, const unsigned int*, size_t, double*);
+typedef fmi2Status (*fmi2DoStepFn)(fmi2Component, double, double, int);
+typedef fmi2Status (*fmi2TerminateFn)(fmi2Component);
+typedef void (*fmi2FreeInstanceFn)(fmi2Component);
+
 static int run_fmi2(Library library, const Plan* plan) {
-  LOAD(fmi2Component (*)(const char*, int, const char*, const char*, const fmi2Callbacks*, int,
-                         int),
-       fmi2Instantiate);
-  LOAD(fmi2Status (*)(fmi2Component, int, double, double, int, double), fmi2SetupExperiment);
-  LOAD(fmi2Status (*)(fmi2Component), fmi2EnterInitializationMode);
-  LOAD(fmi2Status (*)(fmi2Component), fmi2ExitInitializationMode);
-  LOAD(fmi2Status (*)(fmi2Component, const unsigned int*, size_t, const double*), fmi2SetReal);
-  LOAD(fmi2Status (*)(fmi2Component, const unsigned int*, size_t, const int*), fmi2SetBoolean);
-  LOAD(fmi2Status (*)(fmi2Component, const unsigned int*, size_t, double*), fmi2GetReal);
-  LOAD(fmi2Status (*)(fmi2Component, double, double, int), fmi2DoStep);
-  LOAD(fmi2Status (*)(fmi2Component), fmi2Terminate);
-  LOAD(void (*)(fmi2Component), fmi2FreeInstance);
+  LOAD(fmi2Instantiate);
+  LOAD(fmi2SetupExperiment);
+  LOAD(fmi2EnterInitializationMode);
+  LOAD(fmi2ExitInitializationMode);
+  LOAD(fmi2SetReal);
+  LOAD(fmi2SetBoolean);
+  LOAD(fmi2GetReal);
+  LOAD(fmi2DoStep);
+  LOAD(fmi2Terminate);
+  LOAD(fmi2FreeInstance);
   const fmi2Callbacks callbacks = {fmi2_log, calloc, free, NULL, NULL};
   fmi2Component c = fmi2Instantiate("loader", 1 /* fmi2CoSimulation */, plan->token,
                                     plan->resources, &callbacks, 0, 0);
@@ -187,25 +198,33 @@ static void fmi3_log(void* env, fmi3Status status, const char* category, const c
   fprintf(stderr, "[%d %s] %s\n", status, category, message);
 }
 
+typedef fmi3Instance (*fmi3InstantiateCoSimulationFn)(const char*, const char*, const char*,
+                                                       unsigned char, unsigned char, unsigned char,
+                                                       unsigned char, const unsigned int*, size_t,
+                                                       void*, fmi3Logger, void*);
+typedef fmi3Status (*fmi3EnterInitializationModeFn)(fmi3Instance, unsigned char, double, double,
+                                                    unsigned char, double);
+typedef fmi3Status (*fmi3ExitInitializationModeFn)(fmi3Instance);
+typedef fmi3Status (*fmi3SetFloat64Fn)(fmi3Instance, const unsigned int*, size_t, const double*,
+                                       size_t);
+typedef fmi3Status (*fmi3SetBooleanFn)(fmi3Instance, const unsigned int*, size_t,
+                                       const unsigned char*, size_t);
+typedef fmi3Status (*fmi3GetFloat64Fn)(fmi3Instance, const unsigned int*, size_t, double*, size_t);
+typedef fmi3Status (*fmi3DoStepFn)(fmi3Instance, double, double, unsigned char, unsigned char*,
+                                   unsigned char*, unsigned char*, double*);
+typedef fmi3Status (*fmi3TerminateFn)(fmi3Instance);
+typedef void (*fmi3FreeInstanceFn)(fmi3Instance);
+
 static int run_fmi3(Library library, const Plan* plan) {
-  LOAD(fmi3Instance (*)(const char*, const char*, const char*, unsigned char, unsigned char,
-                        unsigned char, unsigned char, const unsigned int*, size_t, void*,
-                        fmi3Logger, void*),
-       fmi3InstantiateCoSimulation);
-  LOAD(fmi3Status (*)(fmi3Instance, unsigned char, double, double, unsigned char, double),
-       fmi3EnterInitializationMode);
-  LOAD(fmi3Status (*)(fmi3Instance), fmi3ExitInitializationMode);
-  LOAD(fmi3Status (*)(fmi3Instance, const unsigned int*, size_t, const double*, size_t),
-       fmi3SetFloat64);
-  LOAD(fmi3Status (*)(fmi3Instance, const unsigned int*, size_t, const unsigned char*, size_t),
-       fmi3SetBoolean);
-  LOAD(fmi3Status (*)(fmi3Instance, const unsigned int*, size_t, double*, size_t),
-       fmi3GetFloat64);
-  LOAD(fmi3Status (*)(fmi3Instance, double, double, unsigned char, unsigned char*, unsigned char*,
-                      unsigned char*, double*),
-       fmi3DoStep);
-  LOAD(fmi3Status (*)(fmi3Instance), fmi3Terminate);
-  LOAD(void (*)(fmi3Instance), fmi3FreeInstance);
+  LOAD(fmi3InstantiateCoSimulation);
+  LOAD(fmi3EnterInitializationMode);
+  LOAD(fmi3ExitInitializationMode);
+  LOAD(fmi3SetFloat64);
+  LOAD(fmi3SetBoolean);
+  LOAD(fmi3GetFloat64);
+  LOAD(fmi3DoStep);
+  LOAD(fmi3Terminate);
+  LOAD(fmi3FreeInstance);
   fmi3Instance c = fmi3InstantiateCoSimulation("loader", plan->token, plan->resources, 0, 0, 0, 0,
                                                NULL, 0, NULL, fmi3_log, NULL);
   if (!c) return fail("fmi3InstantiateCoSimulation returned NULL");
