@@ -9,8 +9,6 @@
 namespace vh::fmu {
 namespace {
 
-constexpr unsigned kReadable = kInitialization | kStepComplete | kStepFailed | kTerminated | kError;
-constexpr unsigned kSettable = kInstantiated | kInitialization | kStepComplete;
 
 }  // namespace
 

@@ -7,8 +7,6 @@
 namespace vh::fmu::box {
 namespace {
 
-constexpr unsigned kReadable = kInitialization | kStepComplete | kStepFailed | kTerminated | kError;
-constexpr unsigned kSettable = kInstantiated | kInitialization | kStepComplete;
 
 }  // namespace
 

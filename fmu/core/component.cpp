@@ -57,10 +57,14 @@ Status Component::refuse(const std::string& message) const {
   return Status::kError;
 }
 
+void Component::logCalled(const char* function) const {
+  if (category_on_[static_cast<int>(LogCategory::kAll)])
+    log(Status::kOK, LogCategory::kAll, std::string(function) + " called");
+}
+
 bool Component::allowed(const char* function, unsigned phases) const {
   if (phase_ & phases) {
-    if (category_on_[static_cast<int>(LogCategory::kAll)])
-      log(Status::kOK, LogCategory::kAll, std::string(function) + " called");
+    logCalled(function);
     return true;
   }
   const char* state = phase_ == kInstantiated     ? "instantiated"
@@ -81,6 +85,18 @@ Status Component::enterInitializationMode() {
   if (!allowed(name(Call::kEnterInitializationMode), kInstantiated)) return Status::kError;
   phase_ = kInitialization;
   return Status::kOK;
+}
+
+Status Component::enterInitializationMode(bool tolerance_defined, double tolerance,
+                                          double start_time, bool stop_time_defined,
+                                          double stop_time) {
+  // setupExperiment checked the state (Instantiated) as name(Call::kSetupExperiment), which is
+  // this call's name in FMI 3.0: checking it again would log the call twice.
+  const Status setup =
+      setupExperiment(tolerance_defined, tolerance, start_time, stop_time_defined, stop_time);
+  if (setup != Status::kOK && setup != Status::kWarning) return setup;
+  phase_ = kInitialization;
+  return setup;  // a clamped tolerance stays a warning
 }
 
 Status Component::terminate() {

@@ -29,6 +29,10 @@ enum Phase : unsigned {
 };
 inline constexpr unsigned kAnyLive =
     kInstantiated | kInitialization | kStepComplete | kStepFailed | kTerminated | kError;
+// Where the getters and the setters (of every type, also those without variables) are allowed.
+inline constexpr unsigned kReadable =
+    kInitialization | kStepComplete | kStepFailed | kTerminated | kError;
+inline constexpr unsigned kSettable = kInstantiated | kInitialization | kStepComplete;
 
 enum class LogCategory { kError, kWarning, kEvents, kAll };
 
@@ -116,6 +120,10 @@ class Component {
 
   // The shared part: the state machine's plain transitions, logging, FMU states.
   Status enterInitializationMode();
+  // FMI 3.0's fmi3EnterInitializationMode, which carries fmi2SetupExperiment's arguments: the
+  // unit's setupExperiment checks the state (and logs the call, once), then the transition.
+  Status enterInitializationMode(bool tolerance_defined, double tolerance, double start_time,
+                                 bool stop_time_defined, double stop_time);
   Status terminate();
   Status setDebugLogging(bool logging_on, size_t count, const char* const categories[]);
   Status getState(void** state);
@@ -137,8 +145,11 @@ class Component {
   void log(Status status, LogCategory category, const std::string& message) const;
   // Logs and returns Status::kError (the instance stays in its state: the call changed nothing).
   Status refuse(const std::string& message) const;
-  // Checks the call is allowed in the current state; logs "illegal call" if not.
+  // Checks the call is allowed in the current state; logs "<function> called" (logAll) if so,
+  // "illegal call" if not. Each FMI call passes here once.
   bool allowed(const char* function, unsigned phases) const;
+  // "<function> called" (logAll), for the calls that have no state to check (instantiation, free).
+  void logCalled(const char* function) const;
   const char* name(Call call) const { return dialect_.call_names[static_cast<int>(call)]; }
 
  protected:

@@ -182,8 +182,10 @@ fmi2Component instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String 
       callbacks.logger(callbacks.componentEnvironment, name.c_str(), fmi2(status), category,
                        percentEscaped(message).c_str());
     };
-  return vh::fmu::instantiateComponent(name, directory, std::move(logger), loggingOn == fmi2True,
-                                       kDialect);
+  Component* instance = vh::fmu::instantiateComponent(name, directory, std::move(logger),
+                                                      loggingOn == fmi2True, kDialect);
+  instance->logCalled("fmi2Instantiate");
+  return instance;
 }
 
 // The status queries of FMI 2.0 (4.2.3), from what the core's last step left.
@@ -263,6 +265,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
 }
 
 void fmi2FreeInstance(fmi2Component c) {
+  if (c != nullptr) static_cast<Component*>(c)->logCalled("fmi2FreeInstance");
   delete static_cast<Component*>(c);
 }
 

@@ -85,11 +85,13 @@ fmi3Status refused(fmi3Instance c, const char* function, const char* why) {
   return guarded(c, function, [&](Component& i) { return i.unsupported(function, why); });
 }
 
-// Getters and setters of types the FMU has no variable of: nothing to do for no reference, else
-// the reference cannot be one of that type.
+// Getters and setters of types the FMU has no variable of: allowed in the states of their kind
+// of call (as those of the types it has), then nothing to do for no reference, else the
+// reference cannot be one of that type.
 fmi3Status noVariableOfType(fmi3Instance c, const char* function, const char* type,
-                            const fmi3ValueReference vr[], size_t nvr) {
+                            const fmi3ValueReference vr[], size_t nvr, unsigned phases) {
   return guarded(c, function, [&](Component& i) {
+    if (!i.allowed(function, phases)) return Status::kError;
     if (nvr == 0) return Status::kOK;
     return i.refuse(std::string(function) + ": value reference " +
                     (vr ? std::to_string(vr[0]) : std::string("NULL")) +
@@ -153,7 +155,10 @@ fmi3Instance instantiate(fmi3String instanceName, fmi3String token, fmi3String r
     logger = [environment, log](Status status, const char* category, const char* message) {
       log(environment, fmi3(status), category, message);
     };
-  return vh::fmu::instantiateComponent(name, directory, std::move(logger), loggingOn, kDialect);
+  Component* instance =
+      vh::fmu::instantiateComponent(name, directory, std::move(logger), loggingOn, kDialect);
+  instance->logCalled(function);
+  return instance;
 }
 
 }  // namespace
@@ -210,6 +215,7 @@ fmi3Instance fmi3InstantiateScheduledExecution(fmi3String, fmi3String, fmi3Strin
 }
 
 void fmi3FreeInstance(fmi3Instance c) {
+  if (c != nullptr) static_cast<Component*>(c)->logCalled("fmi3FreeInstance");
   delete static_cast<Component*>(c);
 }
 
@@ -217,11 +223,8 @@ fmi3Status fmi3EnterInitializationMode(fmi3Instance c, fmi3Boolean toleranceDefi
                                        fmi3Float64 tolerance, fmi3Float64 startTime,
                                        fmi3Boolean stopTimeDefined, fmi3Float64 stopTime) {
   return guarded(c, "fmi3EnterInitializationMode", [&](Component& i) {
-    const Status setup =
-        i.setupExperiment(toleranceDefined, tolerance, startTime, stopTimeDefined, stopTime);
-    if (setup != Status::kOK && setup != Status::kWarning) return setup;
-    const Status entered = i.enterInitializationMode();
-    return entered == Status::kOK ? setup : entered;  // a clamped tolerance stays a warning
+    return i.enterInitializationMode(toleranceDefined, tolerance, startTime, stopTimeDefined,
+                                     stopTime);
   });
 }
 
@@ -294,11 +297,11 @@ fmi3Status fmi3SetString(fmi3Instance c, const fmi3ValueReference vr[], size_t n
 #define VH_NO_VARIABLES_OF(Name, Type)                                                        \
   fmi3Status fmi3Get##Name(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, Type[], \
                            size_t) {                                                          \
-    return noVariableOfType(c, "fmi3Get" #Name, #Name, vr, nvr);                              \
+    return noVariableOfType(c, "fmi3Get" #Name, #Name, vr, nvr, vh::fmu::kReadable);          \
   }                                                                                           \
   fmi3Status fmi3Set##Name(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr,         \
                            const Type[], size_t) {                                            \
-    return noVariableOfType(c, "fmi3Set" #Name, #Name, vr, nvr);                              \
+    return noVariableOfType(c, "fmi3Set" #Name, #Name, vr, nvr, vh::fmu::kSettable);          \
   }
 VH_NO_VARIABLES_OF(Float32, fmi3Float32)
 VH_NO_VARIABLES_OF(Int8, fmi3Int8)
@@ -312,12 +315,12 @@ VH_NO_VARIABLES_OF(UInt64, fmi3UInt64)
 
 fmi3Status fmi3GetBinary(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, size_t[],
                          fmi3Binary[], size_t) {
-  return noVariableOfType(c, "fmi3GetBinary", "Binary", vr, nvr);
+  return noVariableOfType(c, "fmi3GetBinary", "Binary", vr, nvr, vh::fmu::kReadable);
 }
 
 fmi3Status fmi3SetBinary(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, const size_t[],
                          const fmi3Binary[], size_t) {
-  return noVariableOfType(c, "fmi3SetBinary", "Binary", vr, nvr);
+  return noVariableOfType(c, "fmi3SetBinary", "Binary", vr, nvr, vh::fmu::kSettable);
 }
 
 fmi3Status fmi3GetClock(fmi3Instance c, const fmi3ValueReference[], size_t, fmi3Clock[]) {

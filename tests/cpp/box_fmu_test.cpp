@@ -14,6 +14,7 @@
 #include "fmu/box/box_variables.hpp"
 #include "fmu/fmi2/fmi2_abi.h"
 #include "fmu/fmi3/fmi3_abi.h"
+#include "logged_once.hpp"
 
 namespace vh::test {
 namespace {
@@ -350,6 +351,13 @@ TEST(BoxFmu3, RunsAndRepeatsFromAState) {
   EXPECT_NE(log.last().find("fmi3SetFloat64: 'rhand.vz' = nan"), std::string::npos) << log.last();
   fmi3FreeFMUState(c, &state);
   fmi3FreeInstance(c);
+}
+
+TEST(BoxFmu, WithLoggingOnEveryCallLogsItsCallOnceInBothInterfaces) {
+  const LifeCycleUnit box{vh::fmu::box::interfaceGuid(), "/tmp", vr("rhand.vz"), 0.1,
+                          vr("interaction.rhand.force.z")};
+  lifeCycleLogsEachCallOnce2(box);
+  lifeCycleLogsEachCallOnce3(box);
 }
 
 std::string fileText(const std::string& path) {

@@ -6,6 +6,7 @@
 
 #include "fmu3_fixture.hpp"
 #include "fmu_fixture.hpp"
+#include "logged_once.hpp"
 
 namespace vh::test {
 namespace {
@@ -28,6 +29,26 @@ std::vector<double> outputs3(Fmu3& fmu) {
   EXPECT_EQ(fmi3GetFloat64(fmu.c, refs.data(), refs.size(), values.data(), count), fmi3OK)
       << fmu.log.all();
   return values;
+}
+
+TEST(Fmu3Api, WithLoggingOnEveryCallLogsItsCallOnce) {
+  lifeCycleLogsEachCallOnce3(
+      {vh::fmu::interfaceGuid(), VH_URDF_DIRECTORY, vr3("com.kp"), 1100.0, vr3("energy.U_com")});
+}
+
+// The types without variables follow the state machine as those with: a getter in Instantiated
+// is refused even without references (it returned fmi3OK, unlike fmi3GetFloat64).
+TEST(Fmu3Api, AccessorsOfTypesWithoutVariablesCheckTheState) {
+  Fmu3 fmu;
+  float value = 0.0f;
+  EXPECT_EQ(fmi3GetFloat64(fmu.c, nullptr, 0, nullptr, 0), fmi3Error);
+  EXPECT_EQ(fmi3GetFloat32(fmu.c, nullptr, 0, &value, 0), fmi3Error) << fmu.log.all();
+  EXPECT_TRUE(fmu.logged("illegal call: fmi3GetFloat32")) << fmu.log.all();
+  EXPECT_EQ(fmi3SetFloat32(fmu.c, nullptr, 0, &value, 0), fmi3OK) << fmu.log.all();
+  fmu.initialize();
+  EXPECT_EQ(fmi3GetFloat32(fmu.c, nullptr, 0, &value, 0), fmi3OK) << fmu.log.all();
+  EXPECT_EQ(fmi3Terminate(fmu.c), fmi3OK);
+  EXPECT_EQ(fmi3SetUInt64(fmu.c, nullptr, 0, nullptr, 0), fmi3Error) << fmu.log.all();
 }
 
 TEST(Fmu3Api, SameOutputsAsFmi2BitForBitWithArraysInOneCall) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fmu_fixture.hpp"
+#include "logged_once.hpp"
 
 namespace {
 
@@ -20,6 +21,11 @@ using vh::test::Fmu;
 using vh::test::Log;
 using vh::test::logger;
 using vh::test::vr;
+
+TEST(FmuApi, WithLoggingOnEveryCallLogsItsCallOnce) {
+  lifeCycleLogsEachCallOnce2(
+      {vh::fmu::interfaceGuid(), VH_URDF_DIRECTORY, vr("com.kp"), 1100.0, vr("energy.U_com")});
+}
 
 TEST(FmuApi, InstantiatesStandsAndTerminates) {
   Fmu fmu;

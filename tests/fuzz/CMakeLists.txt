@@ -1,5 +1,6 @@
-# The FMI fuzzer: the FMI functions linked in (fmu/fmi2/fmi2_functions.cpp with the FMU's own
-# code, so that the sanitizer build covers them), or the packed FMU's binary through --binary.
+# The FMI fuzzer: the FMI 2.0 and 3.0 functions linked in (fmu/fmi2/fmi2_functions.cpp and
+# fmu/fmi3/fmi3_functions.cpp with the FMU's own code, so that the sanitizer build covers them),
+# or the packed FMU's binary through --binary; --fmi3 fuzzes FMI 3.0.
 add_executable(vh_fmi_fuzzer
   fmi_fuzzer.cpp
   fmi_functions.cpp
@@ -9,15 +10,19 @@ add_executable(vh_fmi_fuzzer
   ops_lifecycle.cpp
   ops_states.cpp
   ops_values.cpp
+  ops3_lifecycle.cpp
   runner.cpp
   sequence.cpp
+  sequence3.cpp
   session.cpp
+  session3.cpp
   urdf_files.cpp
   values.cpp
-  ${CMAKE_SOURCE_DIR}/fmu/fmi2/fmi2_functions.cpp)
+  ${CMAKE_SOURCE_DIR}/fmu/fmi2/fmi2_functions.cpp
+  ${CMAKE_SOURCE_DIR}/fmu/fmi3/fmi3_functions.cpp)
 target_link_libraries(vh_fmi_fuzzer PRIVATE vh_fmu_interface ${CMAKE_DL_LIBS})
 # The oracle reads what the build generates: the packed FMU's modelDescription.xml.
-add_dependencies(vh_fmi_fuzzer VirtualHuman_fmu Box_fmu)
+add_dependencies(vh_fmi_fuzzer VirtualHuman_fmu Box_fmu VirtualHuman_fmi3_fmu Box_fmi3_fmu)
 
 # The fixed-seed share CI runs (scripts/test.sh: ctest in both trees): sequences 1-2000 here,
 # 2001-2500 through the packed FMU's binary, 1-300 under ASan + UBSan (a sequence takes about

@@ -1,4 +1,5 @@
-// vh_fmi_fuzzer: random FMI 2.0 call sequences against VirtualHuman's FMI functions, each in a
+// vh_fmi_fuzzer: random FMI 2.0 or FMI 3.0 call sequences against VirtualHuman's FMI functions
+// (or the box's, through its binary), each in a
 // forked child with a time limit, checked by a state-machine oracle built from the FMU's
 // modelDescription.xml. See tests/fuzz/README.md; tests/fuzz/run is the way to call it.
 #include <sys/stat.h>
@@ -11,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "fmi3_functions.hpp"
 #include "fmi_functions.hpp"
 #include "model_description.hpp"
 #include "runner.hpp"
@@ -42,6 +44,7 @@ void usage() {
       "  --stats           print how many calls of each function returned each status\n"
       "  --binary FILE     call the functions of this shared library (the packed FMU's\n"
       "                    binaries/linux64/VirtualHuman.so) instead of the linked ones\n"
+      "  --fmi3            the FMI 3.0 functions (the model description must be FMI 3.0's)\n"
       "  --out DIR         stderr of failing children and findings.txt (default fuzz-out)\n"
       "  --replay CMD      the command printed to replay a seed (default: this one)");
 }
@@ -56,6 +59,7 @@ int main(int argc, char** argv) {
   std::string model_description, resources, binary, out = "fuzz-out", replay;
   vh::fuzz::RunOptions options;
   bool sequences_given = false, seed_given = false, timeout_given = false, verbose = false;
+  bool fmi3 = false;
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
     auto value = [&]() -> std::string {
@@ -84,6 +88,8 @@ int main(int argc, char** argv) {
       verbose = true;
     } else if (arg == "--stats") {
       options.statistics = true;
+    } else if (arg == "--fmi3") {
+      fmi3 = true;
     } else if (arg == "--binary") {
       binary = value();
     } else if (arg == "--out") {
@@ -111,22 +117,31 @@ int main(int argc, char** argv) {
     context.md = vh::fuzz::readModelDescription(model_description);
     context.resources_directory = absolute(resources);
     context.verbose = verbose;
-    context.fmi = binary.empty() ? vh::fuzz::linkedFunctions() : vh::fuzz::loadedFunctions(binary);
+    if (context.md.fmi3 != fmi3)
+      throw std::runtime_error(model_description + " is " + (context.md.fmi3 ? "FMI 3.0" : "FMI 2.0") +
+                               "'s, but the functions asked for are " + (fmi3 ? "FMI 3.0" : "FMI 2.0") +
+                               "'s (--fmi3)");
+    context.fmi3_interface = fmi3;
+    if (fmi3)
+      context.fmi3 =
+          binary.empty() ? vh::fuzz::linkedFunctions3() : vh::fuzz::loadedFunctions3(binary);
+    else
+      context.fmi = binary.empty() ? vh::fuzz::linkedFunctions() : vh::fuzz::loadedFunctions(binary);
     std::filesystem::create_directories(out);
     options.out_directory = absolute(out);
     if (replay.empty()) {
       replay = std::string(argv[0]) + " --model-description " + absolute(model_description) +
                " --resources " + context.resources_directory +
-               (binary.empty() ? "" : " --binary " + absolute(binary));
+               (binary.empty() ? "" : " --binary " + absolute(binary)) + (fmi3 ? " --fmi3" : "");
     }
     options.replay = replay;
     // Without ASan (which reserves terabytes of address space), 4 GB of address space each.
     options.memory_limit = kSanitized ? 0 : std::size_t{4} << 30;
     context.urdf_files = vh::fuzz::makeUrdfFiles(context.resources_directory);
     std::printf(
-        "fuzzing %s (%s), %zu variables, seeds %llu.., %ld sequences, %d jobs, %.0f s "
+        "fuzzing %s (FMI %s, %s), %zu variables, seeds %llu.., %ld sequences, %d jobs, %.0f s "
         "per sequence%s\n",
-        binary.empty() ? "the linked FMI functions" : binary.c_str(),
+        binary.empty() ? "the linked FMI functions" : binary.c_str(), fmi3 ? "3.0" : "2.0",
         kSanitized ? "ASan+UBSan" : "no sanitizer", context.md.variables.size(),
         static_cast<unsigned long long>(options.seed), options.sequences, options.jobs,
         options.timeout, verbose ? ", verbose" : "");

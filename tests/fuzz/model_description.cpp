@@ -126,6 +126,17 @@ Variability variabilityOf(const std::string& s, const std::string& where) {
   throw std::runtime_error(where + ": unknown variability " + s);
 }
 
+// The type an element names: FMI 2.0's Real, Integer, Boolean, String; FMI 3.0's Float64,
+// Int32, Boolean, String (the only ones these FMUs have).
+const Type* typeOf(const std::string& element) {
+  static const std::pair<const char*, Type> kTypes[] = {
+      {"Real", Type::kReal},       {"Float64", Type::kReal},    {"Integer", Type::kInteger},
+      {"Int32", Type::kInteger},   {"Boolean", Type::kBoolean}, {"String", Type::kString}};
+  for (const auto& [name, type] : kTypes)
+    if (element == name) return &type;
+  return nullptr;
+}
+
 std::string attribute(const Tag& tag, const std::string& key) {
   const auto it = tag.attributes.find(key);
   return it == tag.attributes.end() ? std::string() : it->second;
@@ -162,12 +173,15 @@ ModelDescription readModelDescription(const std::string& path) {
   for (const Tag& tag : scanTags(buffer.str(), path)) {
     const std::string where = path + ":" + std::to_string(tag.line);
     if (tag.name == "fmiModelDescription") {
-      md.guid = attribute(tag, "guid");
+      md.fmi3 = attribute(tag, "fmiVersion") == "3.0";
+      md.guid = attribute(tag, md.fmi3 ? "instantiationToken" : "guid");
     } else if (tag.name == "CoSimulation") {
       md.model_identifier = attribute(tag, "modelIdentifier");
     } else if (tag.name == "Category") {
       md.log_categories.push_back(attribute(tag, "name"));
-    } else if (tag.name == "ScalarVariable") {
+    } else if (tag.name == "ScalarVariable" || (md.fmi3 && !in_variable && typeOf(tag.name))) {
+      // FMI 2.0: <ScalarVariable ...><Real .../></ScalarVariable>; FMI 3.0: <Float64 .../>,
+      // one element with both the variable's and the type's attributes.
       current = DeclaredVariable{};
       current.name = attribute(tag, "name");
       current.vr = static_cast<std::uint32_t>(number(attribute(tag, "valueReference"), where));
@@ -176,12 +190,9 @@ ModelDescription readModelDescription(const std::string& path) {
       current.variability = variabilityOf(attribute(tag, "variability"), where);
       in_variable = true;
       typed = false;
-    } else if (in_variable && (tag.name == "Real" || tag.name == "Integer" ||
-                               tag.name == "Boolean" || tag.name == "String")) {
-      current.type = tag.name == "Real"      ? Type::kReal
-                     : tag.name == "Integer" ? Type::kInteger
-                     : tag.name == "Boolean" ? Type::kBoolean
-                                             : Type::kString;
+    }
+    if (in_variable && !typed && typeOf(tag.name)) {
+      current.type = *typeOf(tag.name);
       typed = true;
       const std::string min = attribute(tag, "min"), max = attribute(tag, "max");
       if (!min.empty()) current.min = number(min, where);
@@ -205,7 +216,13 @@ ModelDescription readModelDescription(const std::string& path) {
             current.description.substr(at + marker.size(), close - at - marker.size()), where);
         current.min_exclusive = true;
       }
-    } else if (tag.name == "/ScalarVariable") {
+    } else if (in_variable && tag.name == "Start" && current.type == Type::kString) {
+      current.has_start = true;  // FMI 3.0: <String ...><Start value="..."/></String>
+      current.start_string = attribute(tag, "value");
+    } else if (in_variable && tag.name == "Dimension") {
+      current.length = static_cast<std::size_t>(number(attribute(tag, "start"), where));
+    } else if (tag.name == "/ScalarVariable" ||
+               (md.fmi3 && in_variable && tag.name.size() > 1 && typeOf(tag.name.substr(1)))) {
       if (!in_variable || !typed) throw std::runtime_error(where + ": variable without a type");
       md.variables.push_back(current);
       in_variable = false;

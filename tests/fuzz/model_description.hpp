@@ -1,6 +1,6 @@
-// What the FMU declares, read from the modelDescription.xml that the build generates: the
-// oracle checks the binary against this file, not against the code's variable table. The reader
-// handles the generator's regular format only (one element per line, attributes in double
+// What the FMU declares, read from the modelDescription.xml that the build generates (FMI 2.0's
+// or FMI 3.0's): the oracle checks the binary against this file, not against the code's
+// variable table. The reader handles the generators' regular format only (one element per line, attributes in double
 // quotes, the five predefined entities); anything else is reported as malformed.
 #pragma once
 
@@ -29,6 +29,9 @@ struct DeclaredVariable {
   bool has_start = false;
   double start = 0.0;        // Real, Integer, Boolean (0/1)
   std::string start_string;  // String
+  // FMI 3.0: an array is one value reference holding this many values (its Dimension); a
+  // scalar holds one. FMI 2.0's variables are all scalars.
+  std::size_t length = 1;
 
   bool settable() const {
     return causality == Causality::kParameter || causality == Causality::kInput;
@@ -41,7 +44,8 @@ struct DeclaredVariable {
 };
 
 struct ModelDescription {
-  std::string guid;
+  bool fmi3 = false;  // fmiVersion 3.0
+  std::string guid;   // FMI 3.0's instantiationToken
   std::string model_identifier;
   std::vector<std::string> log_categories;
   std::vector<DeclaredVariable> variables;

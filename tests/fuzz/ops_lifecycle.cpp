@@ -46,7 +46,7 @@ void Session::opSetDebugLogging(Instance& i) {
   }
   const bool null_array = n > 0 && prng_.chance(0.04);
   if (null_array) valid = false;
-  std::string call = "fmi2SetDebugLogging(" + flag(on) + ", " + std::to_string(n) + ", ";
+  std::string call = named(Fn::kSetDebugLogging) + "(" + flag(on) + ", " + std::to_string(n) + ", ";
   if (null_array) {
     call += "NULL)";
   } else {
@@ -56,9 +56,10 @@ void Session::opSetDebugLogging(Instance& i) {
     call += "})";
   }
   const long before = i.sink->messages;
-  calling(Fn::kSetDebugLogging);
-  const fmi2Status s = ctx_.fmi.SetDebugLogging(i.c, on, n, null_array ? nullptr : pointers.data());
-  check(&i, Fn::kSetDebugLogging, call, s, valid ? bit(fmi2OK) : bit(fmi2Error),
+  calling(as(Fn::kSetDebugLogging));
+  const fmi2Status s =
+      callSetDebugLogging(i, on == fmi2True, n, null_array ? nullptr : pointers.data());
+  check(&i, as(Fn::kSetDebugLogging), call, s, valid ? bit(fmi2OK) : bit(fmi2Error),
         valid ? "declared categories" : (null_entry || null_array ? "NULL" : "unknown category"),
         before);
   if (s != fmi2OK) return;
@@ -72,58 +73,76 @@ void Session::opSetDebugLogging(Instance& i) {
   }
 }
 
-void Session::opSetupExperiment(Instance& i) {
-  const bool tolerance_defined = prng_.chance(0.5);
-  double tolerance = prng_.pick(std::vector<double>{1e-4, 1e-6, 1e-3, 1e-5});
+Experiment Session::drawExperiment() {
+  Experiment e;
+  e.tolerance_defined = prng_.chance(0.5);
+  e.tolerance = prng_.pick(std::vector<double>{1e-4, 1e-6, 1e-3, 1e-5});
   if (prng_.chance(0.3))
-    tolerance = prng_.pick(std::vector<double>{0.0, -0.0, 1.0, -1e-4, kNaN, kInf, 1e-300,
-                                               DBL_TRUE_MIN, std::nextafter(1.0, 0.0), 1.5, 0.5});
-  double start = 0.0;
+    e.tolerance = prng_.pick(std::vector<double>{0.0, -0.0, 1.0, -1e-4, kNaN, kInf, 1e-300,
+                                                 DBL_TRUE_MIN, std::nextafter(1.0, 0.0), 1.5, 0.5});
   if (prng_.chance(0.2))
-    start = prng_.pick(std::vector<double>{-1.5, 1e3, 1e6, -0.0, DBL_TRUE_MIN, 1e300, -1e300, kNaN,
-                                           kInf, -kInf, 0.25});
-  const bool stop_defined = prng_.chance(0.4);
-  double stop = start + prng_.pick(std::vector<double>{0.05, 0.1, 0.5, 1.0, 2.0, 0.0, 0.3});
+    e.start = prng_.pick(std::vector<double>{-1.5, 1e3, 1e6, -0.0, DBL_TRUE_MIN, 1e300, -1e300,
+                                             kNaN, kInf, -kInf, 0.25});
+  e.stop_defined = prng_.chance(0.4);
+  e.stop = e.start + prng_.pick(std::vector<double>{0.05, 0.1, 0.5, 1.0, 2.0, 0.0, 0.3});
   if (prng_.chance(0.25))
-    stop = prng_.pick(
-        std::vector<double>{start - 1.0, kNaN, kInf, -kInf, std::nextafter(start, -kInf)});
-  const std::string call = "fmi2SetupExperiment(" + std::string(tolerance_defined ? "1" : "0") +
-                           ", " + formatReal(tolerance) + ", " + formatReal(start) + ", " +
-                           (stop_defined ? "1" : "0") + ", " + formatReal(stop) + ")";
-  std::string why;
-  const Verdict v = classifySetup(tolerance_defined, tolerance, start, stop_defined, stop, why);
+    e.stop = prng_.pick(
+        std::vector<double>{e.start - 1.0, kNaN, kInf, -kInf, std::nextafter(e.start, -kInf)});
+  return e;
+}
+
+std::string Experiment::text() const {
+  return std::string(tolerance_defined ? "1" : "0") + ", " + formatReal(tolerance) + ", " +
+         formatReal(start) + ", " + (stop_defined ? "1" : "0") + ", " + formatReal(stop);
+}
+
+unsigned Session::expectedOf(const Experiment& e, Fn fn, const Phase phase,
+                             std::string& why) const {
+  const Verdict v =
+      classifySetup(e.tolerance_defined, e.tolerance, e.start, e.stop_defined, e.stop, why);
   unsigned expected = v == Verdict::kLegal     ? bit(fmi2OK)
                       : v == Verdict::kIllegal ? bit(fmi2Error)
                                                : bit(fmi2OK) | bit(fmi2Error);
   // A tolerance the FMU's solver.rtol does not allow may be clamped into its range, with a
-  // warning (fmi2Warning: done, but not quite as asked).
+  // warning (done, but not quite as asked).
   const DeclaredVariable* rtol = ctx_.md.find("solver.rtol");
-  if (v != Verdict::kIllegal && tolerance_defined && rtol != nullptr && !rtol->inRange(tolerance))
+  if (v != Verdict::kIllegal && e.tolerance_defined && rtol != nullptr &&
+      !rtol->inRange(e.tolerance))
     expected |= bit(fmi2Warning), why = "tolerance outside solver.rtol's range";
-  if (!allowedIn(Fn::kSetupExperiment, i.m.phase)) expected = bit(fmi2Error), why = "state";
+  if (!allowedIn(fn, phase)) expected = bit(fmi2Error), why = "state";
+  if (why.empty()) why = "valid";
+  return expected;
+}
+
+void Session::startExperiment(Instance& i, const Experiment& e) {
+  i.m.start_time = i.m.time = e.start;
+  i.m.last_lo = i.m.last_hi = e.start;
+  i.m.stop_defined = e.stop_defined;
+  i.m.stop_time = e.stop;
+  const DeclaredVariable* rtol = ctx_.md.find("solver.rtol");
+  if (e.tolerance_defined && rtol != nullptr) {
+    // The tolerance may replace a fixed parameter (solver.rtol says so): not known any more.
+    i.m.value_known[static_cast<std::size_t>(rtol - ctx_.md.variables.data())] = 0;
+    fixedSettingChanged(i.m);
+  }
+  if (e.tolerance_defined || e.start != 0.0 || e.stop_defined)
+    i.m.settings.push_back("experiment(" + (e.tolerance_defined ? formatReal(e.tolerance) : "-") +
+                           ", " + formatReal(e.start) + ", " +
+                           (e.stop_defined ? formatReal(e.stop) : "-") + ")");
+}
+
+void Session::opSetupExperiment(Instance& i) {
+  const Experiment e = drawExperiment();
+  const std::string call = "fmi2SetupExperiment(" + e.text() + ")";
+  std::string why;
+  const unsigned expected = expectedOf(e, Fn::kSetupExperiment, i.m.phase, why);
   const long before = i.sink->messages;
   calling(Fn::kSetupExperiment);
   const fmi2Status s =
-      ctx_.fmi.SetupExperiment(i.c, tolerance_defined ? fmi2True : fmi2False, tolerance, start,
-                               stop_defined ? fmi2True : fmi2False, stop);
-  check(&i, Fn::kSetupExperiment, call, s, expected, why.empty() ? "valid" : why, before);
-  if (s != fmi2OK && s != fmi2Warning) return;
-  i.m.start_time = i.m.time = start;
-  i.m.last_lo = i.m.last_hi = start;
-  i.m.stop_defined = stop_defined;
-  i.m.stop_time = stop;
-  if (tolerance_defined) {
-    // The tolerance may replace a fixed parameter (solver.rtol says so): not known any more.
-    if (rtol != nullptr) {
-      i.m.value_known[static_cast<std::size_t>(rtol - ctx_.md.variables.data())] = 0;
-      fixedSettingChanged(i.m);
-    }
-  }
-  if (tolerance_defined || start != 0.0 || stop_defined) {
-    std::string text = "experiment(" + (tolerance_defined ? formatReal(tolerance) : "-") + ", " +
-                       formatReal(start) + ", " + (stop_defined ? formatReal(stop) : "-") + ")";
-    i.m.settings.push_back(text);
-  }
+      ctx_.fmi.SetupExperiment(i.c, e.tolerance_defined ? fmi2True : fmi2False, e.tolerance,
+                               e.start, e.stop_defined ? fmi2True : fmi2False, e.stop);
+  check(&i, Fn::kSetupExperiment, call, s, expected, why, before);
+  if (s == fmi2OK || s == fmi2Warning) startExperiment(i, e);
 }
 
 void Session::opEnterInitializationMode(Instance& i) {
@@ -137,14 +156,14 @@ void Session::opEnterInitializationMode(Instance& i) {
 }
 
 void Session::opExitInitializationMode(Instance& i) {
-  const bool allowed = allowedIn(Fn::kExitInitializationMode, i.m.phase);
+  const bool allowed = allowedIn(as(Fn::kExitInitializationMode), i.m.phase);
   const long before = i.sink->messages;
-  calling(Fn::kExitInitializationMode);
-  const fmi2Status s = ctx_.fmi.ExitInitializationMode(i.c);
+  calling(as(Fn::kExitInitializationMode));
+  const fmi2Status s = callExitInitializationMode(i);
   // fmi2Error in initialization mode: the simulation cannot be built; the instance is then in
   // the error state. Task levels that break their rule must be refused.
   const bool must_refuse = allowed && i.m.known && levelsBreakTheRule(i.m);
-  check(&i, Fn::kExitInitializationMode, "fmi2ExitInitializationMode()", s,
+  check(&i, as(Fn::kExitInitializationMode), named(Fn::kExitInitializationMode) + "()", s,
         allowed && !must_refuse ? bit(fmi2OK) | bit(fmi2Error) : bit(fmi2Error),
         must_refuse ? "task levels without a domain on level 1" : (allowed ? "valid" : "state"),
         before);
@@ -156,82 +175,93 @@ void Session::opExitInitializationMode(Instance& i) {
     i.m.last_lo = i.m.last_hi = i.m.time;
   } else if (s == fmi2Error) {
     i.m.phase = Phase::kError;
-    buildRefused(i, "fmi2ExitInitializationMode");
+    buildRefused(i, named(Fn::kExitInitializationMode));
   }
 }
 
 void Session::opDoStep(Instance& i) {
-  InstanceModel& m = i.m;
+  const Step d = drawStep(i, Fn::kDoStep);
+  const fmi2Boolean no_set = prng_.chance(0.5) ? fmi2True : fmi2False;
+  const std::string call = "fmi2DoStep(" + formatReal(d.point) + ", " + formatReal(d.step) + ", " +
+                           flag(no_set) + ")";
+  const long before = i.sink->messages;
+  calling(Fn::kDoStep, call);
+  const fmi2Status s = ctx_.fmi.DoStep(i.c, d.point, d.step, no_set);
+  check(&i, Fn::kDoStep, call, s, d.expected, d.why, before);
+  stepped(i, d, s, call);
+}
+
+Step Session::drawStep(Instance& i, Fn fn) {
+  const InstanceModel& m = i.m;
+  Step d;
   const double scale = std::max(1.0, std::fabs(m.time));
-  double point = m.time;
+  d.point = m.time;
   if (prng_.chance(0.12)) {
-    point = prng_.pick(std::vector<double>{
+    d.point = prng_.pick(std::vector<double>{
         m.time + 1e-13 * scale, m.time - 1e-13 * scale, m.time + 1e-3, m.time - 1e-3, m.time + 1.0,
         m.time * (1 + 1e-12), m.time + 1e-6 * scale, kNaN, kInf, -kInf,
         std::nextafter(m.time, kInf), std::nextafter(m.time, -kInf)});
   }
   const double ulp = std::nextafter(std::fabs(m.time), kInf) - std::fabs(m.time);
-  double step;
   const double r = prng_.unit();
   if (r < 0.72)
-    step = prng_.logUniform(1e-3, 0.1);
+    d.step = prng_.logUniform(1e-3, 0.1);
   else if (r < 0.78)
-    step = m.stop_defined ? m.stop_time - m.time : 0.01;
+    d.step = m.stop_defined ? m.stop_time - m.time : 0.01;
   else if (r < 0.84)
-    step = prng_.pick(std::vector<double>{1e-6, 1e-4, 3e-3, 0.01, 0.02, 0.05});
+    d.step = prng_.pick(std::vector<double>{1e-6, 1e-4, 3e-3, 0.01, 0.02, 0.05});
   else
-    step =
+    d.step =
         prng_.pick(std::vector<double>{0.0, -0.0, -0.01, kNaN, kInf, -kInf, 1e-300, 1e-12,
                                        DBL_TRUE_MIN, 1e6, 1e300, ulp, 0.5 * ulp, 4 * ulp, -1e-300});
-  std::string why;
-  Verdict v = classifyStep(m, point, step, why);
+  Verdict v = classifyStep(m, d.point, d.step, d.why);
   // A legal step simulates its length: the sequence's budget of simulated time bounds them.
-  if (v != Verdict::kIllegal && step > budget_) {
-    step = budget_ > 1e-4 ? budget_ * prng_.uniform(0.2, 1.0) : -step;
-    v = classifyStep(m, point, step, why);
+  if (v != Verdict::kIllegal && d.step > budget_) {
+    d.step = budget_ > 1e-4 ? budget_ * prng_.uniform(0.2, 1.0) : -d.step;
+    v = classifyStep(m, d.point, d.step, d.why);
   }
-  const fmi2Boolean no_set = prng_.chance(0.5) ? fmi2True : fmi2False;
-  const bool allowed = allowedIn(Fn::kDoStep, m.phase);
-  unsigned expected = v == Verdict::kLegal     ? bit(fmi2OK) | bit(fmi2Discard)
-                      : v == Verdict::kIllegal ? bit(fmi2Error)
-                                               : bit(fmi2OK) | bit(fmi2Discard) | bit(fmi2Error);
-  if (!allowed) expected = bit(fmi2Error), why = "state";
-  if (allowed && v != Verdict::kIllegal) budget_ -= step;
-  const std::string call =
-      "fmi2DoStep(" + formatReal(point) + ", " + formatReal(step) + ", " + flag(no_set) + ")";
-  const long before = i.sink->messages;
-  calling(Fn::kDoStep, call);
-  const fmi2Status s = ctx_.fmi.DoStep(i.c, point, step, no_set);
-  check(&i, Fn::kDoStep, call, s, expected, why.empty() ? "valid" : why, before);
+  const bool allowed = allowedIn(fn, m.phase);
+  d.expected = v == Verdict::kLegal     ? bit(fmi2OK) | bit(fmi2Discard)
+               : v == Verdict::kIllegal ? bit(fmi2Error)
+                                        : bit(fmi2OK) | bit(fmi2Discard) | bit(fmi2Error);
+  if (!allowed) d.expected = bit(fmi2Error), d.why = "state";
+  if (d.why.empty()) d.why = "valid";
+  d.counted = allowed && v != Verdict::kIllegal;
+  return d;
+}
+
+void Session::stepped(Instance& i, const Step& d, fmi2Status s, const std::string& call) {
+  InstanceModel& m = i.m;
+  if (d.counted) budget_ -= d.step;
   if (s == fmi2OK) {
-    m.time = point + step;
+    m.time = d.point + d.step;
     m.last_lo = m.last_hi = m.time;
   } else if (s == fmi2Discard) {
     m.phase = Phase::kStepFailed;
     m.terminated_flag = true;
-    m.last_lo = std::min(m.time, point);
-    m.last_hi = point + step;
-    if (m.known && !m.body_uncertain && point - m.start_time < 0.1)
+    m.last_lo = std::min(m.time, d.point);
+    m.last_hi = d.point + d.step;
+    if (m.known && !m.body_uncertain && d.point - m.start_time < 0.1)
       suspicious(i, "early-discard",
-                 call + " discarded at t - startTime = " + formatReal(point - m.start_time));
+                 call + " discarded at t - startTime = " + formatReal(d.point - m.start_time));
   }
 }
 
 void Session::opTerminate(Instance& i) {
-  const bool allowed = allowedIn(Fn::kTerminate, i.m.phase);
+  const bool allowed = allowedIn(as(Fn::kTerminate), i.m.phase);
   const long before = i.sink->messages;
-  calling(Fn::kTerminate);
-  const fmi2Status s = ctx_.fmi.Terminate(i.c);
-  check(&i, Fn::kTerminate, "fmi2Terminate()", s, allowed ? bit(fmi2OK) : bit(fmi2Error),
+  calling(as(Fn::kTerminate));
+  const fmi2Status s = callTerminate(i);
+  check(&i, as(Fn::kTerminate), named(Fn::kTerminate) + "()", s, allowed ? bit(fmi2OK) : bit(fmi2Error),
         allowed ? "valid" : "state", before);
   if (s == fmi2OK) i.m.phase = Phase::kTerminated;
 }
 
 void Session::opReset(Instance& i) {
   const long before = i.sink->messages;
-  calling(Fn::kReset);
-  const fmi2Status s = ctx_.fmi.Reset(i.c);
-  check(&i, Fn::kReset, "fmi2Reset()", s, bit(fmi2OK), "allowed in every state", before);
+  calling(as(Fn::kReset));
+  const fmi2Status s = callReset(i);
+  check(&i, as(Fn::kReset), named(Fn::kReset) + "()", s, bit(fmi2OK), "allowed in every state", before);
   if (s == fmi2OK) i.m = InstanceModel::initial(ctx_.md);
 }
 

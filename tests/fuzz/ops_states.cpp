@@ -48,18 +48,18 @@ void Session::opGetFMUstate(Instance& i) {
   const std::size_t which = overwrite ? prng_.below(i.states.size()) : 0;
   fmi2FMUstate state = overwrite ? i.states[which].state : nullptr;
   const long before = i.sink->messages;
-  calling(Fn::kGetFMUstate);
-  const fmi2Status s = ctx_.fmi.GetFMUstate(i.c, null_pointer ? nullptr : &state);
-  const std::string call = std::string("fmi2GetFMUstate(") +
+  calling(as(Fn::kGetFMUstate));
+  const fmi2Status s = callGetState(i, null_pointer ? nullptr : &state);
+  const std::string call = named(Fn::kGetFMUstate) + std::string("(") +
                            (null_pointer ? "NULL"
                             : overwrite  ? "&saved"
                                          : "&(NULL)") +
                            ")";
-  check(&i, Fn::kGetFMUstate, call, s, null_pointer ? bit(fmi2Error) : bit(fmi2OK),
+  check(&i, as(Fn::kGetFMUstate), call, s, null_pointer ? bit(fmi2Error) : bit(fmi2OK),
         null_pointer ? "NULL argument" : "allowed in every state", before);
   if (s != fmi2OK || null_pointer) return;
   if (state == nullptr) {
-    mismatch(&i, Fn::kGetFMUstate, "fmi2OK and a NULL state", call);
+    mismatch(&i, as(Fn::kGetFMUstate), "fmi2OK and a NULL state", call);
     return;
   }
   StateRecord record;
@@ -78,9 +78,9 @@ void Session::opGetFMUstate(Instance& i) {
 void Session::opSetFMUstate(Instance& i, bool latest) {
   if (i.states.empty() || (!latest && prng_.chance(0.04))) {
     const long before = i.sink->messages;
-    calling(Fn::kSetFMUstate);
-    const fmi2Status s = ctx_.fmi.SetFMUstate(i.c, nullptr);
-    check(&i, Fn::kSetFMUstate, "fmi2SetFMUstate(NULL)", s, bit(fmi2Error), "NULL state", before);
+    calling(as(Fn::kSetFMUstate));
+    const fmi2Status s = callSetState(i, nullptr);
+    check(&i, as(Fn::kSetFMUstate), named(Fn::kSetFMUstate) + "(NULL)", s, bit(fmi2Error), "NULL state", before);
     return;
   }
   const StateRecord& record = latest ? i.states.back() : i.states[prng_.below(i.states.size())];
@@ -90,13 +90,13 @@ void Session::opSetFMUstate(Instance& i, bool latest) {
   const bool may_refuse =
       !record.known || (saved.body_uncertain && (saved.phase == Phase::kInstantiated ||
                                                  saved.phase == Phase::kInitialization));
-  const std::string call = std::string("fmi2SetFMUstate(") +
+  const std::string call = named(Fn::kSetFMUstate) + std::string("(") +
                            (record.known ? "a saved state" : "a damaged state") + ", saved in " +
                            phaseName(saved.phase) + " at t = " + formatReal(saved.time) + ")";
   const long before = i.sink->messages;
-  calling(Fn::kSetFMUstate, call);
-  const fmi2Status s = ctx_.fmi.SetFMUstate(i.c, record.state);
-  check(&i, Fn::kSetFMUstate, call, s, may_refuse ? bit(fmi2OK) | bit(fmi2Error) : bit(fmi2OK),
+  calling(as(Fn::kSetFMUstate), call);
+  const fmi2Status s = callSetState(i, record.state);
+  check(&i, as(Fn::kSetFMUstate), call, s, may_refuse ? bit(fmi2OK) | bit(fmi2Error) : bit(fmi2OK),
         record.known ? "a state of this instance" : "damaged bytes", before);
   // Refused as it may be: if the FMU moved nonetheless, the next mismatch says after what.
   if (s == fmi2Error && may_refuse) i.suspect = "a refused fmi2SetFMUstate";
@@ -105,11 +105,7 @@ void Session::opSetFMUstate(Instance& i, bool latest) {
     i.m.known = false;
     i.logging_known = false;
     double t = 0.0;  // carry on from wherever the damaged state put the instance
-    calling(Fn::kGetRealStatus);
-    const fmi2Status ts = ctx_.fmi.GetRealStatus(i.c, fmi2LastSuccessfulTime, &t);
-    trace(&i, Fn::kGetRealStatus,
-          "fmi2GetRealStatus(fmi2LastSuccessfulTime) [time after a damaged state]", ts);
-    if (ts == fmi2OK && std::isfinite(t)) i.m.time = t;
+    if (timeAfterDamagedState(i, t)) i.m.time = t;
     return;
   }
   i.m = saved;
@@ -125,14 +121,14 @@ void Session::opFreeFMUstate(Instance& i) {
     const std::size_t which = prng_.below(i.states.size());
     fmi2FMUstate state = i.states[which].state;
     const long before = i.sink->messages;
-    calling(Fn::kFreeFMUstate);
-    const fmi2Status s = ctx_.fmi.FreeFMUstate(i.c, &state);
-    check(&i, Fn::kFreeFMUstate, "fmi2FreeFMUstate(&saved)", s, bit(fmi2OK),
+    calling(as(Fn::kFreeFMUstate));
+    const fmi2Status s = callFreeState(i, &state);
+    check(&i, as(Fn::kFreeFMUstate), named(Fn::kFreeFMUstate) + "(&saved)", s, bit(fmi2OK),
           "a state of this instance", before);
     if (s != fmi2OK) return;  // still allocated: kept, freed at the end
     if (state != nullptr)
-      mismatch(&i, Fn::kFreeFMUstate, "the state pointer is not set to NULL",
-               "fmi2FreeFMUstate(&saved)");
+      mismatch(&i, as(Fn::kFreeFMUstate), "the state pointer is not set to NULL",
+               named(Fn::kFreeFMUstate) + "(&saved)");
     i.states.erase(i.states.begin() + static_cast<long>(which));
     return;
   }
@@ -142,10 +138,10 @@ void Session::opFreeFMUstate(Instance& i) {
   const bool null_pointer = r > 0.85;
   fmi2FMUstate state = nullptr;
   const long before = i.sink->messages;
-  calling(Fn::kFreeFMUstate);
-  const fmi2Status s = ctx_.fmi.FreeFMUstate(i.c, null_pointer ? nullptr : &state);
-  check(&i, Fn::kFreeFMUstate,
-        null_pointer ? "fmi2FreeFMUstate(NULL)" : "fmi2FreeFMUstate(&(NULL state))", s,
+  calling(as(Fn::kFreeFMUstate));
+  const fmi2Status s = callFreeState(i, null_pointer ? nullptr : &state);
+  check(&i, as(Fn::kFreeFMUstate),
+        null_pointer ? named(Fn::kFreeFMUstate) + "(NULL)" : named(Fn::kFreeFMUstate) + "(&(NULL state))", s,
         null_pointer ? bit(fmi2OK) | bit(fmi2Error) : bit(fmi2OK), "a null pointer is ignored",
         before);
 }
@@ -156,15 +152,15 @@ void Session::opSerializedSize(Instance& i) {
   size_t size = 0;
   fmi2FMUstate state = null_state ? nullptr : i.states[prng_.below(i.states.size())].state;
   const long before = i.sink->messages;
-  calling(Fn::kSerializedFMUstateSize);
-  const fmi2Status s = ctx_.fmi.SerializedFMUstateSize(i.c, state, null_size ? nullptr : &size);
-  const std::string call = std::string("fmi2SerializedFMUstateSize(") +
+  calling(as(Fn::kSerializedFMUstateSize));
+  const fmi2Status s = callStateSize(i, state, null_size ? nullptr : &size);
+  const std::string call = named(Fn::kSerializedFMUstateSize) + std::string("(") +
                            (null_state ? "NULL" : "saved") + (null_size ? ", NULL)" : ", &size)");
-  check(&i, Fn::kSerializedFMUstateSize, call, s,
+  check(&i, as(Fn::kSerializedFMUstateSize), call, s,
         null_state || null_size ? bit(fmi2Error) : bit(fmi2OK),
         null_state || null_size ? "NULL argument" : "a state of this instance", before);
   if (s == fmi2OK && !null_size && (size == 0 || size > (1u << 30)))
-    mismatch(&i, Fn::kSerializedFMUstateSize, "an implausible size",
+    mismatch(&i, as(Fn::kSerializedFMUstateSize), "an implausible size",
              call + " = " + std::to_string(size));
 }
 
@@ -172,18 +168,18 @@ void Session::opSerialize(Instance& i) {
   if (i.states.empty()) {
     std::vector<fmi2Byte> buffer(16);
     const long before = i.sink->messages;
-    calling(Fn::kSerializeFMUstate);
-    const fmi2Status s = ctx_.fmi.SerializeFMUstate(i.c, nullptr, buffer.data(), buffer.size());
-    check(&i, Fn::kSerializeFMUstate, "fmi2SerializeFMUstate(NULL, buffer, 16)", s, bit(fmi2Error),
+    calling(as(Fn::kSerializeFMUstate));
+    const fmi2Status s = callSerialize(i, nullptr, buffer.data(), buffer.size());
+    check(&i, as(Fn::kSerializeFMUstate), named(Fn::kSerializeFMUstate) + "(NULL, buffer, 16)", s, bit(fmi2Error),
           "NULL state", before);
     return;
   }
   const StateRecord& record = i.states[prng_.below(i.states.size())];
   size_t size = 0;
   long before = i.sink->messages;
-  calling(Fn::kSerializedFMUstateSize);
-  fmi2Status s = ctx_.fmi.SerializedFMUstateSize(i.c, record.state, &size);
-  check(&i, Fn::kSerializedFMUstateSize, "fmi2SerializedFMUstateSize(saved, &size)", s, bit(fmi2OK),
+  calling(as(Fn::kSerializedFMUstateSize));
+  fmi2Status s = callStateSize(i, record.state, &size);
+  check(&i, as(Fn::kSerializedFMUstateSize), named(Fn::kSerializedFMUstateSize) + "(saved, &size)", s, bit(fmi2OK),
         "a state of this instance", before);
   if (s != fmi2OK || size == 0 || size > (1u << 30)) return;
   const double r = prng_.unit();
@@ -198,12 +194,12 @@ void Session::opSerialize(Instance& i) {
   std::vector<fmi2Byte> buffer(std::max<std::size_t>(given, 1), 0x55);
   const bool valid = !null_buffer && given >= size;
   before = i.sink->messages;
-  calling(Fn::kSerializeFMUstate);
-  s = ctx_.fmi.SerializeFMUstate(i.c, record.state, null_buffer ? nullptr : buffer.data(), given);
-  const std::string call = "fmi2SerializeFMUstate(saved, " +
+  calling(as(Fn::kSerializeFMUstate));
+  s = callSerialize(i, record.state, null_buffer ? nullptr : buffer.data(), given);
+  const std::string call = named(Fn::kSerializeFMUstate) + "(saved, " +
                            std::string(null_buffer ? "NULL" : "buffer") + ", " +
                            std::to_string(given) + " of " + std::to_string(size) + " bytes)";
-  check(&i, Fn::kSerializeFMUstate, call, s, valid ? bit(fmi2OK) : bit(fmi2Error),
+  check(&i, as(Fn::kSerializeFMUstate), call, s, valid ? bit(fmi2OK) : bit(fmi2Error),
         valid         ? "buffer large enough"
         : null_buffer ? "NULL buffer"
                       : "buffer too small",
@@ -279,14 +275,14 @@ void Session::opDeSerialize(Instance& i, bool latest) {
   const fmi2FMUstate before_state = state;
   fmi2Byte one = 0;
   const long before = i.sink->messages;
-  calling(Fn::kDeSerializeFMUstate);
+  calling(as(Fn::kDeSerializeFMUstate));
   const fmi2Status s =
-      ctx_.fmi.DeSerializeFMUstate(i.c,
+      callDeserialize(i,
                                    null_bytes     ? nullptr
                                    : data.empty() ? &one
                                                   : data.data(),
                                    null_bytes ? 16 : data.size(), null_pointer ? nullptr : &state);
-  const std::string call = "fmi2DeSerializeFMUstate(" + damage + " bytes, " +
+  const std::string call = named(Fn::kDeSerializeFMUstate) + "(" + damage + " bytes, " +
                            std::to_string(null_bytes ? 16 : data.size()) + ", " +
                            (null_pointer ? "NULL"
                             : overwrite  ? "&saved"
@@ -295,11 +291,11 @@ void Session::opDeSerialize(Instance& i, bool latest) {
   unsigned expected = intact && source->known ? bit(fmi2OK) : bit(fmi2OK) | bit(fmi2Error);
   std::string rule = intact ? "intact bytes" : "damaged bytes";
   if (null_bytes || null_pointer) expected = bit(fmi2Error), rule = "NULL argument";
-  check(&i, Fn::kDeSerializeFMUstate, call, s, expected, rule, before);
+  check(&i, as(Fn::kDeSerializeFMUstate), call, s, expected, rule, before);
   if (null_pointer) return;
   if (s != fmi2OK) {
     if (state != before_state) {
-      mismatch(&i, Fn::kDeSerializeFMUstate, "refused, but the state pointer changed", call);
+      mismatch(&i, as(Fn::kDeSerializeFMUstate), "refused, but the state pointer changed", call);
       if (state != nullptr && !overwrite) {  // keep it, so that it is freed
         StateRecord record;
         record.state = state;
@@ -310,7 +306,7 @@ void Session::opDeSerialize(Instance& i, bool latest) {
     return;
   }
   if (state == nullptr) {
-    mismatch(&i, Fn::kDeSerializeFMUstate, "fmi2OK and a NULL state", call);
+    mismatch(&i, as(Fn::kDeSerializeFMUstate), "fmi2OK and a NULL state", call);
     return;
   }
   StateRecord record;

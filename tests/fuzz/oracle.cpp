@@ -67,7 +67,11 @@ const char* fnName(Fn fn) {
                                        "fmi2GetRealStatus",
                                        "fmi2GetIntegerStatus",
                                        "fmi2GetBooleanStatus",
-                                       "fmi2GetStringStatus"};
+                                       "fmi2GetStringStatus",
+#define VH_FUZZ_NAME3(name) "fmi3" #name,
+                                       VH_FUZZ_FMI3_FUNCTIONS(VH_FUZZ_NAME3)
+#undef VH_FUZZ_NAME3
+  };
   static_assert(sizeof kNames / sizeof kNames[0] == static_cast<std::size_t>(Fn::kCount));
   return kNames[static_cast<int>(fn)];
 }
@@ -87,25 +91,46 @@ bool allowedIn(Fn fn, Phase p) {
     case Fn::kSerializedFMUstateSize:
     case Fn::kSerializeFMUstate:
     case Fn::kDeSerializeFMUstate:
+    case Fn::k3GetVersion:
+    case Fn::k3InstantiateCoSimulation:
+    case Fn::k3FreeInstance:
+    case Fn::k3SetDebugLogging:
+    case Fn::k3Reset:
+    case Fn::k3GetFMUState:
+    case Fn::k3SetFMUState:
+    case Fn::k3FreeFMUState:
+    case Fn::k3SerializedFMUStateSize:
+    case Fn::k3SerializeFMUState:
+    case Fn::k3DeserializeFMUState:
       return true;
     case Fn::kSetupExperiment:
     case Fn::kEnterInitializationMode:
+    case Fn::k3EnterInitializationMode:
       return p == P::kInstantiated;
     case Fn::kExitInitializationMode:
+    case Fn::k3ExitInitializationMode:
       return p == P::kInitialization;
     case Fn::kSetReal:
     case Fn::kSetInteger:
     case Fn::kSetBoolean:
     case Fn::kSetString:
+#define VH_FUZZ_SETTER3(Name) case Fn::k3Set##Name:
+      VH_FUZZ_FMI3_TYPES(VH_FUZZ_SETTER3)
+#undef VH_FUZZ_SETTER3
       return p == P::kInstantiated || p == P::kInitialization || p == P::kStepComplete;
     case Fn::kGetReal:
     case Fn::kGetInteger:
     case Fn::kGetBoolean:
     case Fn::kGetString:
+#define VH_FUZZ_GETTER3(Name) case Fn::k3Get##Name:
+      VH_FUZZ_FMI3_TYPES(VH_FUZZ_GETTER3)
+#undef VH_FUZZ_GETTER3
       return p != P::kInstantiated;
     case Fn::kDoStep:
+    case Fn::k3DoStep:
       return p == P::kStepComplete;
     case Fn::kTerminate:
+    case Fn::k3Terminate:
       return p == P::kStepComplete || p == P::kStepFailed;
     case Fn::kGetStatus:
     case Fn::kGetRealStatus:
@@ -113,7 +138,7 @@ bool allowedIn(Fn fn, Phase p) {
     case Fn::kGetBooleanStatus:
     case Fn::kGetStringStatus:
       return p == P::kStepComplete || p == P::kStepFailed || p == P::kTerminated;
-    default:  // model exchange, derivatives, fmi2CancelStep: not supported
+    default:  // model exchange, events, clocks, derivatives, fmi2CancelStep: not supported
       return false;
   }
 }
@@ -124,19 +149,22 @@ bool settableIn(const DeclaredVariable& v, Phase p) {
   return p == Phase::kStepComplete && !v.fixed();
 }
 
-const char* statusName(fmi2Status s) {
+const char* statusName(fmi2Status s, bool fmi3) {
   static const char* const kNames[] = {"fmi2OK",    "fmi2Warning", "fmi2Discard",
                                        "fmi2Error", "fmi2Fatal",   "fmi2Pending"};
+  static const char* const kNames3[] = {"fmi3OK", "fmi3Warning", "fmi3Discard", "fmi3Error",
+                                        "fmi3Fatal"};
   const int i = static_cast<int>(s);
+  if (fmi3) return i >= 0 && i < 5 ? kNames3[i] : "fmi3Status(?)";
   return i >= 0 && i < 6 ? kNames[i] : "fmi2Status(?)";
 }
 
-std::string statusSetText(unsigned mask) {
+std::string statusSetText(unsigned mask, bool fmi3) {
   std::string text;
   for (int s = 0; s < 6; ++s) {
     if (!(mask & (1u << s))) continue;
     if (!text.empty()) text += "|";
-    text += statusName(static_cast<fmi2Status>(s));
+    text += statusName(static_cast<fmi2Status>(s), fmi3);
   }
   return text.empty() ? "nothing" : text;
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "fmi3_functions.hpp"
 #include "fmu/fmi2/fmi2_abi.h"
 #include "model_description.hpp"
 
@@ -67,12 +68,19 @@ enum class Fn {
   kGetIntegerStatus,
   kGetBooleanStatus,
   kGetStringStatus,
+// FMI 3.0's, k3DoStep...: one list, so that the runner counts the calls of either interface.
+#define VH_FUZZ_FN3(name) k3##name,
+  VH_FUZZ_FMI3_FUNCTIONS(VH_FUZZ_FN3)
+#undef VH_FUZZ_FN3
   kCount
 };
-const char* fnName(Fn fn);  // "fmi2DoStep"
+const char* fnName(Fn fn);  // "fmi2DoStep", "fmi3DoStep"
 
 // Whether the state machine allows fn in this state (before any argument is looked at).
-// Functions this FMU does not support are allowed nowhere: they always return fmi2Error.
+// Functions this FMU does not support are allowed nowhere: they always return an error.
+// FMI 3.0's co-simulation without event mode has the same states: Step Mode is stepComplete,
+// and stepFailed is Step Mode after a step that set terminateSimulation (only fmi3Terminate,
+// the getters, FMU states and fmi3Reset are left).
 bool allowedIn(Fn fn, Phase phase);
 
 // Whether fmi2Set<Type> may set v in this state: parameters and inputs only; fixed parameters
@@ -82,8 +90,9 @@ bool settableIn(const DeclaredVariable& v, Phase phase);
 inline unsigned bit(fmi2Status s) {
   return 1u << static_cast<unsigned>(s);
 }
-const char* statusName(fmi2Status s);
-std::string statusSetText(unsigned mask);  // "fmi2OK|fmi2Error"
+// FMI 2.0 and 3.0 give their statuses the same numbers (FMI 3.0 has no Pending).
+const char* statusName(fmi2Status s, bool fmi3 = false);
+std::string statusSetText(unsigned mask, bool fmi3 = false);  // "fmi2OK|fmi2Error"
 
 // What the oracle believes about one instance.
 struct InstanceModel {

@@ -1,21 +1,12 @@
 #include "sequence.hpp"
 
+#include "session3.hpp"
+
 namespace vh::fuzz {
 
 namespace {
 
-// An operation, its weight in every state and what it adds in each (in the order of Phase:
-// instantiated, initializationMode, stepComplete, stepFailed, terminated, error). Every
-// operation can come in every state (most are refused outside a few); those that move the
-// state machine on weigh more where they are allowed.
-struct Operation {
-  double weight;
-  double more[6];
-  void (*run)(Session&, Instance&);
-  enum Needs { kNothing, kStates, kBytes } needs = kNothing;  // else it weighs 0.3 times as much
-};
-
-const Operation kOperations[] = {
+const Operation<Session> kOperations[] = {
     {0.5, {}, [](Session& s, Instance& i) { s.opSetDebugLogging(i); }},
     {0.3, {4, 0, 0, 0, 0, 0}, [](Session& s, Instance& i) { s.opSetupExperiment(i); }},
     {0.3, {6, 0, 0, 0, 0, 0}, [](Session& s, Instance& i) { s.opEnterInitializationMode(i); }},
@@ -37,17 +28,17 @@ const Operation kOperations[] = {
     {0.8,
      {0, 0, 1.5, 3, 2, 2},
      [](Session& s, Instance& i) { s.opSetFMUstate(i); },
-     Operation::kStates},
+     Needs::kStates},
     {0.5, {}, [](Session& s, Instance& i) { s.opFreeFMUstate(i); }},
-    {0.3, {}, [](Session& s, Instance& i) { s.opSerializedSize(i); }, Operation::kStates},
+    {0.3, {}, [](Session& s, Instance& i) { s.opSerializedSize(i); }, Needs::kStates},
     {0.6,
      {0, 0, 1, 0, 0, 0},
      [](Session& s, Instance& i) { s.opSerialize(i); },
-     Operation::kStates},
+     Needs::kStates},
     {0.6,
      {0, 0, 1, 0, 0, 0},
      [](Session& s, Instance& i) { s.opDeSerialize(i); },
-     Operation::kBytes},
+     Needs::kBytes},
     {0.3, {0, 0, 1.5, 1, 0, 0}, [](Session& s, Instance& i) { s.opStateRoundTrip(i); }},
     {0.3, {}, [](Session& s, Instance&) { s.opInstantiateOdd(); }},
     {0.3, {}, [](Session& s, Instance& i) { s.opSecondInstanceOrFree(i); }},
@@ -55,45 +46,12 @@ const Operation kOperations[] = {
     {0.1, {}, [](Session& s, Instance&) { s.opPlatformAndVersion(); }},
 };
 
-std::vector<double> weights(const Instance& i, std::size_t bytes_available) {
-  std::vector<double> w;
-  for (const Operation& op : kOperations) {
-    double x = op.weight + op.more[static_cast<int>(i.m.phase)];
-    if ((op.needs == Operation::kStates && i.states.empty()) ||
-        (op.needs == Operation::kBytes && bytes_available == 0))
-      x *= 0.3;
-    w.push_back(x);
-  }
-  return w;
-}
-
 }  // namespace
 
 bool runSequence(const Context& context, std::uint64_t seed, Report& report) {
+  if (context.fmi3_interface) return runSequence3(context, seed, report);
   Session s(context, report, seed);
-  Prng& prng = s.prng();
-  if (prng.chance(0.03)) s.opPlatformAndVersion();
-  if (prng.chance(0.3))
-    for (long k = prng.between(1, 3); k > 0; --k) s.opInstantiateOdd();
-  s.opInstantiateValid("A");
-  if (!s.instances().empty() && prng.chance(0.08)) s.opInstantiateValid("B");
-  const long length = prng.between(5, 60);
-  for (long n = 0; n < length && !s.fatal(); ++n) {
-    if (s.instances().empty()) {  // freed, or not instantiated: a new one first
-      s.opInstantiateValid(n % 2 ? "B" : "A");
-      if (s.instances().empty()) break;
-      continue;
-    }
-    Instance& i = s.target();
-    kOperations[prng.weighted(weights(i, s.bytes().size()))].run(s, i);
-  }
-  if (s.fatal()) {
-    report.finish(s.calls(), s.counts());
-    return false;
-  }
-  s.finish();
-  report.finish(s.calls(), s.counts());
-  return true;
+  return runOperations(s, kOperations, [](Session& x) { x.opPlatformAndVersion(); }, report);
 }
 
 }  // namespace vh::fuzz

@@ -90,11 +90,87 @@ void Session::finish() {
   note("teardown");
   for (auto& instance : instances_) {
     freeAllStates(*instance);
-    calling(Fn::kFreeInstance);
-    ctx_.fmi.FreeInstance(instance->c);
-    trace(instance.get(), Fn::kFreeInstance, "fmi2FreeInstance()", fmi2OK);
+    calling(as(Fn::kFreeInstance));
+    callFreeInstance(instance->c);
+    trace(instance.get(), as(Fn::kFreeInstance), named(Fn::kFreeInstance) + "()", fmi2OK);
   }
   for (const std::string& path : damaged_paths_) std::remove(path.c_str());
+}
+
+fmi2Status Session::callSetDebugLogging(Instance& i, bool on, size_t n,
+                                        const fmi2String categories[]) {
+  return ctx_.fmi.SetDebugLogging(i.c, on ? fmi2True : fmi2False, n, categories);
+}
+fmi2Status Session::callExitInitializationMode(Instance& i) {
+  return ctx_.fmi.ExitInitializationMode(i.c);
+}
+fmi2Status Session::callTerminate(Instance& i) {
+  return ctx_.fmi.Terminate(i.c);
+}
+fmi2Status Session::callReset(Instance& i) {
+  return ctx_.fmi.Reset(i.c);
+}
+fmi2Status Session::callGetState(Instance& i, fmi2FMUstate* state) {
+  return ctx_.fmi.GetFMUstate(i.c, state);
+}
+fmi2Status Session::callSetState(Instance& i, fmi2FMUstate state) {
+  return ctx_.fmi.SetFMUstate(i.c, state);
+}
+fmi2Status Session::callFreeState(Instance& i, fmi2FMUstate* state) {
+  return ctx_.fmi.FreeFMUstate(i.c, state);
+}
+fmi2Status Session::callStateSize(Instance& i, fmi2FMUstate state, size_t* size) {
+  return ctx_.fmi.SerializedFMUstateSize(i.c, state, size);
+}
+fmi2Status Session::callSerialize(Instance& i, fmi2FMUstate state, fmi2Byte bytes[], size_t size) {
+  return ctx_.fmi.SerializeFMUstate(i.c, state, bytes, size);
+}
+fmi2Status Session::callDeserialize(Instance& i, const fmi2Byte bytes[], size_t size,
+                                    fmi2FMUstate* state) {
+  return ctx_.fmi.DeSerializeFMUstate(i.c, bytes, size, state);
+}
+void Session::callFreeInstance(void* c) {
+  ctx_.fmi.FreeInstance(c);
+}
+fmi2Status Session::callGetReal(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                double values[], size_t) {
+  return ctx_.fmi.GetReal(i.c, vr, n, values);
+}
+fmi2Status Session::callGetInteger(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                   int values[], size_t) {
+  return ctx_.fmi.GetInteger(i.c, vr, n, values);
+}
+fmi2Status Session::callGetBoolean(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                   int values[], size_t) {
+  return ctx_.fmi.GetBoolean(i.c, vr, n, values);
+}
+fmi2Status Session::callGetString(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                  fmi2String values[], size_t) {
+  return ctx_.fmi.GetString(i.c, vr, n, values);
+}
+fmi2Status Session::callSetReal(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                const double values[], size_t) {
+  return ctx_.fmi.SetReal(i.c, vr, n, values);
+}
+fmi2Status Session::callSetInteger(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                   const int values[], size_t) {
+  return ctx_.fmi.SetInteger(i.c, vr, n, values);
+}
+fmi2Status Session::callSetBoolean(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                   const int values[], size_t) {
+  return ctx_.fmi.SetBoolean(i.c, vr, n, values);
+}
+fmi2Status Session::callSetString(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                  const fmi2String values[], size_t) {
+  return ctx_.fmi.SetString(i.c, vr, n, values);
+}
+
+bool Session::timeAfterDamagedState(Instance& i, double& t) {
+  calling(Fn::kGetRealStatus);
+  const fmi2Status s = ctx_.fmi.GetRealStatus(i.c, fmi2LastSuccessfulTime, &t);
+  trace(&i, Fn::kGetRealStatus,
+        "fmi2GetRealStatus(fmi2LastSuccessfulTime) [time after a damaged state]", s);
+  return s == fmi2OK && std::isfinite(t);
 }
 
 Instance& Session::target() {
@@ -106,10 +182,20 @@ void Session::trace(const Instance* i, Fn fn, const std::string& call, fmi2Statu
   ++calls_;
   const int s = static_cast<int>(status);
   if (s >= 0 && s < 6) ++counts_[static_cast<int>(fn)][s];
-  if (!ctx_.verbose) return;
-  std::printf("  #%ld [%s] %s -> %s\n", calls_, i ? i->label.c_str() : "-", call.c_str(),
-              statusName(status));
-  std::fflush(stdout);
+  if (ctx_.verbose) {
+    std::printf("  #%ld [%s] %s -> %s\n", calls_, i ? i->label.c_str() : "-", call.c_str(),
+                statusName(status, fmi3_));
+    std::fflush(stdout);
+  }
+  if (i == nullptr) return;
+  // Each call logs "<function> called" (logAll) once at most: a second line is a shared path
+  // that checks the state again.
+  long lines = 0;
+  for (const std::string& function : i->sink->called) lines += function == fnName(fn);
+  i->sink->called.clear();
+  if (lines > 1)
+    mismatch(const_cast<Instance*>(i), fn, "logged its call more than once",
+             call + ": \"" + fnName(fn) + " called\" " + std::to_string(lines) + " times");
 }
 
 void Session::note(const std::string& text) {
@@ -138,6 +224,12 @@ bool changesState(Fn fn) {
     case Fn::kTerminate:
     case Fn::kReset:
     case Fn::kSetFMUstate:
+    case Fn::k3EnterInitializationMode:
+    case Fn::k3ExitInitializationMode:
+    case Fn::k3DoStep:
+    case Fn::k3Terminate:
+    case Fn::k3Reset:
+    case Fn::k3SetFMUState:
       return true;
     default:
       return false;
@@ -158,8 +250,8 @@ bool Session::check(Instance* i, Fn fn, const std::string& call, fmi2Status got,
   }
   const bool checked = i == nullptr || i->m.known;
   if (checked && !(bit(got) & expected)) {
-    std::string key =
-        std::string(statusName(got)) + " instead of " + statusSetText(expected) + " (" + rule + ")";
+    std::string key = std::string(statusName(got, fmi3_)) + " instead of " +
+                      statusSetText(expected, fmi3_) + " (" + rule + ")";
     // A mismatch about the state: a call refused that the oracle's state allows, or one
     // accepted that it does not.
     const bool about_state =
@@ -174,7 +266,7 @@ bool Session::check(Instance* i, Fn fn, const std::string& call, fmi2Status got,
     mismatch(i, fn, key, call);
     ok = false;
   } else if (!checked && (got == fmi2Fatal || got == fmi2Pending)) {
-    mismatch(i, fn, std::string(statusName(got)) + " (never expected)", call);
+    mismatch(i, fn, std::string(statusName(got, fmi3_)) + " (never expected)", call);
     ok = false;
   } else if (i != nullptr && got == fmi2OK && changesState(fn)) {
     i->suspect.clear();  // the FMU moved as the oracle expected: they agree on its state
@@ -183,7 +275,7 @@ bool Session::check(Instance* i, Fn fn, const std::string& call, fmi2Status got,
     const bool silent = (got == fmi2Error && i->error_log_on) ||
                         ((got == fmi2Discard || got == fmi2Warning) && i->warning_log_on);
     if (silent) {
-      mismatch(i, fn, std::string(statusName(got)) + " without a logged message", call);
+      mismatch(i, fn, std::string(statusName(got, fmi3_)) + " without a logged message", call);
       i->logging_known = false;  // one report: the logging switches are not what they seem
     }
   }
@@ -321,9 +413,9 @@ void Session::freeAllStates(Instance& i) {
   while (!i.states.empty()) {
     fmi2FMUstate state = i.states.back().state;
     const long before = i.sink->messages;
-    calling(Fn::kFreeFMUstate);
-    const fmi2Status s = ctx_.fmi.FreeFMUstate(i.c, &state);
-    check(&i, Fn::kFreeFMUstate, "fmi2FreeFMUstate(&state)", s, bit(fmi2OK),
+    calling(as(Fn::kFreeFMUstate));
+    const fmi2Status s = callFreeState(i, &state);
+    check(&i, as(Fn::kFreeFMUstate), named(Fn::kFreeFMUstate) + "(&state)", s, bit(fmi2OK),
           "a state of this instance", before);
     i.states.pop_back();
   }
@@ -544,9 +636,9 @@ void Session::opInstantiateOdd() {
 
 void Session::opFreeInstance(Instance& instance) {
   freeAllStates(instance);
-  calling(Fn::kFreeInstance);
-  ctx_.fmi.FreeInstance(instance.c);
-  trace(&instance, Fn::kFreeInstance, "fmi2FreeInstance()", fmi2OK);
+  calling(as(Fn::kFreeInstance));
+  callFreeInstance(instance.c);
+  trace(&instance, as(Fn::kFreeInstance), named(Fn::kFreeInstance) + "()", fmi2OK);
   for (auto it = instances_.begin(); it != instances_.end(); ++it) {
     if (it->get() == &instance) {
       instances_.erase(it);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "fmi3_functions.hpp"
 #include "fmi_functions.hpp"
 #include "log_sink.hpp"
 #include "model_description.hpp"
@@ -24,6 +25,8 @@ using CallCounts = std::array<std::array<long, 6>, static_cast<std::size_t>(Fn::
 // What every sequence of a run shares (read or made once, before the children fork).
 struct Context {
   FmiFunctions fmi;
+  Fmi3Functions fmi3;
+  bool fmi3_interface = false;  // fuzz the FMI 3.0 functions (fmi3), else FMI 2.0's (fmi)
   ModelDescription md;
   std::string resources_directory;  // the FMU's resources (absolute)
   UrdfFiles urdf_files;
@@ -49,6 +52,41 @@ class Report {
   long mismatches_ = 0, suspicious_ = 0;
 };
 
+// What a call of Get<type>/Set<type> with these references is, before the values: the
+// expected statuses, the rule, and whether a build of the simulation may refuse it.
+struct Admission {
+  unsigned expected = 0;
+  std::string rule;
+  bool may_need_build = false;
+};
+Admission admit(const ModelDescription& md, const InstanceModel& m, Fn fn, Type type,
+                const std::vector<fmi2ValueReference>& refs, bool null_arrays, bool setting);
+
+// The values a getter's or setter's references hold: `right` in all, the first of each
+// reference at first[k]; `given` is the nValues passed (FMI 3.0; FMI 2.0: right).
+struct Counts {
+  std::vector<std::size_t> first;
+  std::size_t right = 0, given = 0;
+};
+
+// fmi2SetupExperiment's arguments (fmi3EnterInitializationMode's).
+struct Experiment {
+  bool tolerance_defined = false;
+  double tolerance = 0.0;
+  double start = 0.0;
+  bool stop_defined = false;
+  double stop = 0.0;
+  std::string text() const;  // "1, 0.0001, 0, 0, 1"
+};
+
+// A step's arguments, drawn with what the oracle expects of them.
+struct Step {
+  double point = 0.0, step = 0.0;
+  unsigned expected = 0;
+  std::string why;
+  bool counted = false;  // a step the FMU may take: its length counts against the budget
+};
+
 struct StateRecord {
   fmi2FMUstate state = nullptr;
   bool known = true;  // got from this instance, or deserialized from intact bytes
@@ -67,9 +105,9 @@ struct BytesRecord {
 
 struct Instance {
   std::string label;  // "A", "B": the trace's name of it
-  fmi2Component c = nullptr;
+  void* c = nullptr;  // fmi2Component or fmi3Instance
   std::unique_ptr<LogSink> sink;
-  std::unique_ptr<fmi2CallbackFunctions> callbacks;
+  std::unique_ptr<fmi2CallbackFunctions> callbacks;  // FMI 2.0's
   bool has_logger = true;
   InstanceModel m;
   // Logging categories as the master switched them (errors and warnings on by default);
@@ -82,10 +120,13 @@ struct Instance {
   std::string suspect;
 };
 
+// The FMI 2.0 session; Session3 (session3.hpp) derives the FMI 3.0 one from it, sharing every
+// operation whose logic is the same (logging, exit from initialization, terminate, reset, the
+// FMU states) through the call hooks below, and the checks.
 class Session {
  public:
   Session(const Context& context, Report& report, std::uint64_t seed);
-  ~Session();  // finish(), if not done yet
+  virtual ~Session();  // finish(), if not done yet
   // Frees every state and instance through the FMU (checked, part of the sequence).
   void finish();
   // An fmi2Fatal was returned: no further call may be made.
@@ -140,7 +181,57 @@ class Session {
   // and set: a state's whole way through bytes.
   void opStateRoundTrip(Instance& i);
 
- private:
+ protected:
+  // The calls of the interface. `as` names a call by its FMI 2.0 counterpart, for the operations
+  // both interfaces share; the hooks make those calls (FMI 3.0's statuses have FMI 2.0's
+  // numbers, so they come back as fmi2Status).
+  virtual Fn as(Fn fmi2) const { return fmi2; }
+  std::string named(Fn fmi2) const { return fnName(as(fmi2)); }
+  virtual fmi2Status callSetDebugLogging(Instance& i, bool on, size_t n,
+                                         const fmi2String categories[]);
+  virtual fmi2Status callExitInitializationMode(Instance& i);
+  virtual fmi2Status callTerminate(Instance& i);
+  virtual fmi2Status callReset(Instance& i);
+  virtual fmi2Status callGetState(Instance& i, fmi2FMUstate* state);
+  virtual fmi2Status callSetState(Instance& i, fmi2FMUstate state);
+  virtual fmi2Status callFreeState(Instance& i, fmi2FMUstate* state);
+  virtual fmi2Status callStateSize(Instance& i, fmi2FMUstate state, size_t* size);
+  virtual fmi2Status callSerialize(Instance& i, fmi2FMUstate state, fmi2Byte bytes[], size_t size);
+  virtual fmi2Status callDeserialize(Instance& i, const fmi2Byte bytes[], size_t size,
+                                     fmi2FMUstate* state);
+  virtual void callFreeInstance(void* c);
+  // The getters and setters; n_values is FMI 3.0's nValues (FMI 2.0: n). Booleans are FMI 2.0's
+  // ints here (FMI 3.0's bools are converted).
+  virtual fmi2Status callGetReal(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                 double values[], size_t n_values);
+  virtual fmi2Status callGetInteger(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                    int values[], size_t n_values);
+  virtual fmi2Status callGetBoolean(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                    int values[], size_t n_values);
+  virtual fmi2Status callGetString(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                   fmi2String values[], size_t n_values);
+  virtual fmi2Status callSetReal(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                 const double values[], size_t n_values);
+  virtual fmi2Status callSetInteger(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                    const int values[], size_t n_values);
+  virtual fmi2Status callSetBoolean(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                    const int values[], size_t n_values);
+  virtual fmi2Status callSetString(Instance& i, const fmi2ValueReference vr[], size_t n,
+                                   const fmi2String values[], size_t n_values);
+  // Reads every Real output and the last successful time (saved with a state).
+  virtual Fingerprint fingerprint(Instance& i);
+  // The instance's time after a damaged state was accepted (to carry on from), if it can say.
+  virtual bool timeAfterDamagedState(Instance& i, double& t);
+
+  // The experiment's and the steps' arguments, for both interfaces: drawn, what the oracle
+  // expects of them in the instance's state (fn: the call that carries them), and the model
+  // moved by the status returned.
+  Experiment drawExperiment();
+  unsigned expectedOf(const Experiment& e, Fn fn, Phase phase, std::string& why) const;
+  void startExperiment(Instance& i, const Experiment& e);
+  Step drawStep(Instance& i, Fn fn);
+  void stepped(Instance& i, const Step& d, fmi2Status s, const std::string& call);
+
   // Before each FMI call: tells the parent which one is under way.
   void calling(Fn fn, const std::string& call = "") { report_.calling(fnName(fn), call); }
   // The call's text in the trace and the report; counts the call.
@@ -158,21 +249,25 @@ class Session {
   bool levelsBreakTheRule(const InstanceModel& m) const;
   void suspicious(Instance& i, const std::string& kind, const std::string& detail);
 
-  // fmi2Get<type> with drawn references, checked; true if it returned values to compare.
+  // How many values the references hold (FMI 3.0's nValues: an array's elements each) and
+  // the first value of each; FMI 3.0 is given a wrong count sometimes (then `a` is refused).
+  Counts drawCounts(const std::vector<fmi2ValueReference>& refs, Admission& a);
+  std::string valuesCall(Fn fn, const std::vector<fmi2ValueReference>& refs, bool null_refs,
+                         const std::string& values, bool null_values, const Counts& counts) const;
+  // Get<type> with drawn references, checked; true if it returned values to compare. A getter
+  // must not write past the values it was given.
   template <class T, class Call>
   bool getValues(Instance& i, Fn fn, Type type, Call call, std::vector<fmi2ValueReference>& refs,
-                 std::vector<T>& values);
+                 std::vector<T>& values, Counts& counts);
   // A settable variable's value as read: it must be what was set (if the oracle knows it).
   void readBack(Instance& i, Fn fn, fmi2ValueReference vr, double got);
-  // fmi2Set<type> with drawn references and values (draw says why a value is refused).
+  // Set<type> with drawn references and values (draw says why a value is refused).
   template <class T, class Draw, class Call>
   void setValues(Instance& i, Fn fn, Type type, Draw draw, Call call);
   // Value references: of this type (any causality), settable ones, or wrong ones.
   std::vector<fmi2ValueReference> drawReferences(Type type, bool settable_only);
   const DeclaredVariable* variable(fmi2ValueReference vr) const;
   std::size_t indexOf(fmi2ValueReference vr) const;
-  // Reads every Real output and the last successful time (saved with a state).
-  Fingerprint fingerprint(Instance& i);
   void compareFingerprint(Instance& i, const Fingerprint& expected, const std::string& origin);
   void freeAllStates(Instance& i);
   std::string describeSettings(const InstanceModel& m) const;
@@ -194,6 +289,7 @@ class Session {
   int damaged_files_ = 0;
   std::vector<std::string> damaged_paths_;
   std::vector<fmi2ValueReference> real_outputs_;
+  bool fmi3_ = false;  // the statuses' names in the report
 };
 
 }  // namespace vh::fuzz
