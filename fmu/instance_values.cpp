@@ -7,10 +7,6 @@
 #include "multibody/urdf_file.hpp"
 
 namespace vh::fmu {
-namespace {
-
-
-}  // namespace
 
 std::string Instance::label(const Variable& v) const {
   return dialect_.arrays ? fmi3Name(v) : v.name;

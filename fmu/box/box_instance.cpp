@@ -5,10 +5,6 @@
 #include "serialization/snapshot_archive.hpp"
 
 namespace vh::fmu::box {
-namespace {
-
-
-}  // namespace
 
 BoxInstance::BoxInstance(std::string name, Logger logger, bool logging_on, const Dialect& dialect)
     : Component(std::move(name), std::move(logger), logging_on, dialect), values_(startValues()) {

@@ -69,7 +69,8 @@ inline void lifeCycleLogsEachCallOnce2(const LifeCycleUnit& unit) {
   int integer = 0;
   fmi2String string = nullptr;
   once("fmi2SetDebugLogging", [&] { return fmi2SetDebugLogging(c, fmi2True, 0, nullptr); });
-  once("fmi2SetupExperiment", [&] { return fmi2SetupExperiment(c, fmi2False, 0, 0, fmi2False, 0); });
+  once("fmi2SetupExperiment",
+       [&] { return fmi2SetupExperiment(c, fmi2False, 0, 0, fmi2False, 0); });
   once("fmi2EnterInitializationMode", [&] { return fmi2EnterInitializationMode(c); });
   once("fmi2SetReal", [&] { return fmi2SetReal(c, &unit.parameter, 1, &unit.parameter_value); });
   once("fmi2ExitInitializationMode", [&] { return fmi2ExitInitializationMode(c); });
@@ -89,7 +90,8 @@ inline void lifeCycleLogsEachCallOnce2(const LifeCycleUnit& unit) {
   once("fmi2GetFMUstate", [&] { return fmi2GetFMUstate(c, &state); });
   once("fmi2SerializedFMUstateSize", [&] { return fmi2SerializedFMUstateSize(c, state, &size); });
   std::vector<fmi2Byte> bytes(size);
-  once("fmi2SerializeFMUstate", [&] { return fmi2SerializeFMUstate(c, state, bytes.data(), size); });
+  once("fmi2SerializeFMUstate",
+       [&] { return fmi2SerializeFMUstate(c, state, bytes.data(), size); });
   once("fmi2DeSerializeFMUstate",
        [&] { return fmi2DeSerializeFMUstate(c, bytes.data(), size, &copy); });
   once("fmi2SetFMUstate", [&] { return fmi2SetFMUstate(c, copy); });
@@ -142,7 +144,8 @@ inline void lifeCycleLogsEachCallOnce3(const LifeCycleUnit& unit) {
   once("fmi3GetFMUState", [&] { return fmi3GetFMUState(c, &state); });
   once("fmi3SerializedFMUStateSize", [&] { return fmi3SerializedFMUStateSize(c, state, &size); });
   std::vector<fmi3Byte> bytes(size);
-  once("fmi3SerializeFMUState", [&] { return fmi3SerializeFMUState(c, state, bytes.data(), size); });
+  once("fmi3SerializeFMUState",
+       [&] { return fmi3SerializeFMUState(c, state, bytes.data(), size); });
   once("fmi3DeserializeFMUState",
        [&] { return fmi3DeserializeFMUState(c, bytes.data(), size, &copy); });
   once("fmi3SetFMUState", [&] { return fmi3SetFMUState(c, copy); });

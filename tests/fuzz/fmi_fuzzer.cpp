@@ -118,15 +118,16 @@ int main(int argc, char** argv) {
     context.resources_directory = absolute(resources);
     context.verbose = verbose;
     if (context.md.fmi3 != fmi3)
-      throw std::runtime_error(model_description + " is " + (context.md.fmi3 ? "FMI 3.0" : "FMI 2.0") +
-                               "'s, but the functions asked for are " + (fmi3 ? "FMI 3.0" : "FMI 2.0") +
-                               "'s (--fmi3)");
+      throw std::runtime_error(
+          model_description + " is " + (context.md.fmi3 ? "FMI 3.0" : "FMI 2.0") +
+          "'s, but the functions asked for are " + (fmi3 ? "FMI 3.0" : "FMI 2.0") + "'s (--fmi3)");
     context.fmi3_interface = fmi3;
     if (fmi3)
       context.fmi3 =
           binary.empty() ? vh::fuzz::linkedFunctions3() : vh::fuzz::loadedFunctions3(binary);
     else
-      context.fmi = binary.empty() ? vh::fuzz::linkedFunctions() : vh::fuzz::loadedFunctions(binary);
+      context.fmi =
+          binary.empty() ? vh::fuzz::linkedFunctions() : vh::fuzz::loadedFunctions(binary);
     std::filesystem::create_directories(out);
     options.out_directory = absolute(out);
     if (replay.empty()) {

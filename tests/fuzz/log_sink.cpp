@@ -53,8 +53,8 @@ void record(LogSink& sink, int status, const char* category, const char* message
     complain("status " + std::to_string(status) + " is not a status of the interface");
   const std::string text(message, length);
   const std::string suffix = " called";
-  if (text.size() > suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(),
-                                                  suffix) == 0 &&
+  if (text.size() > suffix.size() &&
+      text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0 &&
       text.find(' ') == text.size() - suffix.size())
     sink.called.push_back(text.substr(0, text.size() - suffix.size()));
   if (sink.echo)

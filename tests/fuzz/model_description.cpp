@@ -130,8 +130,8 @@ Variability variabilityOf(const std::string& s, const std::string& where) {
 // Int32, Boolean, String (the only ones these FMUs have).
 const Type* typeOf(const std::string& element) {
   static const std::pair<const char*, Type> kTypes[] = {
-      {"Real", Type::kReal},       {"Float64", Type::kReal},    {"Integer", Type::kInteger},
-      {"Int32", Type::kInteger},   {"Boolean", Type::kBoolean}, {"String", Type::kString}};
+      {"Real", Type::kReal},     {"Float64", Type::kReal},    {"Integer", Type::kInteger},
+      {"Int32", Type::kInteger}, {"Boolean", Type::kBoolean}, {"String", Type::kString}};
   for (const auto& [name, type] : kTypes)
     if (element == name) return &type;
   return nullptr;

@@ -1,7 +1,8 @@
 // What the FMU declares, read from the modelDescription.xml that the build generates (FMI 2.0's
 // or FMI 3.0's): the oracle checks the binary against this file, not against the code's
-// variable table. The reader handles the generators' regular format only (one element per line, attributes in double
-// quotes, the five predefined entities); anything else is reported as malformed.
+// variable table. The reader handles the generators' regular format only (one element per line,
+// attributes in double quotes, the five predefined entities); anything else is reported as
+// malformed.
 #pragma once
 
 #include <cmath>

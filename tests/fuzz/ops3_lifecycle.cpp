@@ -32,9 +32,8 @@ void Session3::opEnterInitializationMode(Instance& i) {
   const unsigned expected = expectedOf(e, Fn::k3EnterInitializationMode, i.m.phase, why);
   const long before = i.sink->messages;
   calling(Fn::k3EnterInitializationMode);
-  const fmi2Status s = as2(ctx_.fmi3.EnterInitializationMode(i.c, e.tolerance_defined,
-                                                             e.tolerance, e.start, e.stop_defined,
-                                                             e.stop));
+  const fmi2Status s = as2(ctx_.fmi3.EnterInitializationMode(i.c, e.tolerance_defined, e.tolerance,
+                                                             e.start, e.stop_defined, e.stop));
   check(&i, Fn::k3EnterInitializationMode, call, s, expected, why, before);
   if (s != fmi2OK && s != fmi2Warning) return;
   startExperiment(i, e);
@@ -64,10 +63,10 @@ void Session3::opDoStep(Instance& i) {
                            (null_out[3] ? "NULL" : "&lastSuccessfulTime") + ")";
   const long before = i.sink->messages;
   calling(Fn::k3DoStep, call);
-  const fmi2Status s = as2(ctx_.fmi3.DoStep(
-      i.c, d.point, d.step, no_set, null_out[0] ? nullptr : &event,
-      null_out[1] ? nullptr : &terminate, null_out[2] ? nullptr : &early,
-      null_out[3] ? nullptr : &last));
+  const fmi2Status s =
+      as2(ctx_.fmi3.DoStep(i.c, d.point, d.step, no_set, null_out[0] ? nullptr : &event,
+                           null_out[1] ? nullptr : &terminate, null_out[2] ? nullptr : &early,
+                           null_out[3] ? nullptr : &last));
   const bool as_expected = check(&i, Fn::k3DoStep, call, s, d.expected, d.why, before);
   const InstanceModel was = i.m;
   stepped(i, d, s, call);
@@ -81,13 +80,12 @@ void Session3::opDoStep(Instance& i) {
   if (terminate != (s == fmi2Discard)) wrong += " terminateSimulation=" + flag(terminate);
   const double tolerance = 1e-9 * std::max(1.0, std::fabs(m.last_hi));
   if (s == fmi2OK && !(last == m.time))
-    wrong += " lastSuccessfulTime=" + formatReal(last) + " (the step's end " +
-             formatReal(m.time) + ")";
+    wrong +=
+        " lastSuccessfulTime=" + formatReal(last) + " (the step's end " + formatReal(m.time) + ")";
   if (s == fmi2Discard && !(last >= m.last_lo - tolerance && last <= m.last_hi + tolerance))
     wrong += " lastSuccessfulTime=" + formatReal(last) + " (not in [" + formatReal(m.last_lo) +
              ", " + formatReal(m.last_hi) + "])";
-  if (!wrong.empty())
-    mismatch(&i, Fn::k3DoStep, "wrong out arguments", call + " ->" + wrong);
+  if (!wrong.empty()) mismatch(&i, Fn::k3DoStep, "wrong out arguments", call + " ->" + wrong);
   if (s == fmi2Discard && std::isfinite(last)) i.m.time = i.m.last_lo = i.m.last_hi = last;
 }
 
@@ -109,14 +107,14 @@ void Session3::opNoVariablesOfType(Instance& i) {
   fmi3Status s;
   const long before = i.sink->messages;
   switch (prng_.below(18)) {
-#define VH_FUZZ_CASE(k, Name, Type)                                               \
-  case 2 * k:                                                                     \
-    fn = Fn::k3Get##Name, calling(fn);                                            \
-    s = f.Get##Name(i.c, vr, n, static_cast<Type*>(values), n_values);            \
-    break;                                                                        \
-  case 2 * k + 1:                                                                 \
-    fn = Fn::k3Set##Name, calling(fn);                                            \
-    s = f.Set##Name(i.c, vr, n, static_cast<const Type*>(values), n_values);      \
+#define VH_FUZZ_CASE(k, Name, Type)                                          \
+  case 2 * k:                                                                \
+    fn = Fn::k3Get##Name, calling(fn);                                       \
+    s = f.Get##Name(i.c, vr, n, static_cast<Type*>(values), n_values);       \
+    break;                                                                   \
+  case 2 * k + 1:                                                            \
+    fn = Fn::k3Set##Name, calling(fn);                                       \
+    s = f.Set##Name(i.c, vr, n, static_cast<const Type*>(values), n_values); \
     break;
     VH_FUZZ_CASE(0, Float32, fmi3Float32)
     VH_FUZZ_CASE(1, Int8, fmi3Int8)
@@ -129,24 +127,24 @@ void Session3::opNoVariablesOfType(Instance& i) {
 #undef VH_FUZZ_CASE
     case 16:
       fn = Fn::k3GetBinary, calling(fn);
-      s = f.GetBinary(i.c, vr, n, null_arrays ? nullptr : sizes,
-                      null_arrays ? nullptr : binaries, n_values);
+      s = f.GetBinary(i.c, vr, n, null_arrays ? nullptr : sizes, null_arrays ? nullptr : binaries,
+                      n_values);
       break;
     default:
       fn = Fn::k3SetBinary, calling(fn);
-      s = f.SetBinary(i.c, vr, n, null_arrays ? nullptr : sizes,
-                      null_arrays ? nullptr : binaries, n_values);
+      s = f.SetBinary(i.c, vr, n, null_arrays ? nullptr : sizes, null_arrays ? nullptr : binaries,
+                      n_values);
       break;
   }
   // The type has no variable: no reference can be of it. Without references the call does
   // nothing (a wrong nValues may be refused), in the states its kind of call is allowed in.
-  unsigned expected = n == 0 ? (n_values == 0 ? bit(fmi2OK) : bit(fmi2OK) | bit(fmi2Error))
-                             : bit(fmi2Error);
+  unsigned expected =
+      n == 0 ? (n_values == 0 ? bit(fmi2OK) : bit(fmi2OK) | bit(fmi2Error)) : bit(fmi2Error);
   std::string rule = n == 0 ? "no value references" : "no variable of this type";
   if (!allowedIn(fn, i.m.phase)) expected = bit(fmi2Error), rule = "state";
   check(&i, fn,
-        std::string(fnName(fn)) + "(n=" + std::to_string(n) + ", nValues=" +
-            std::to_string(n_values) + (null_arrays ? ", NULL arrays)" : ")"),
+        std::string(fnName(fn)) + "(n=" + std::to_string(n) +
+            ", nValues=" + std::to_string(n_values) + (null_arrays ? ", NULL arrays)" : ")"),
         as2(s), expected, rule, before);
 }
 
@@ -160,7 +158,7 @@ void Session3::opUnsupported(Instance& i) {
   std::vector<fmi3UInt64> counters(n + 1, 1), resolutions(n + 1, 1);
   std::vector<fmi3Int32> orders(n + 1, 1);
   std::vector<fmi3IntervalQualifier> qualifiers(n + 1);
-  std::vector<fmi3Clock> clocks(n + 1, false);
+  fmi3Clock clocks[4] = {};  // n <= 3 (a vector<bool> has no data())
   std::vector<size_t> indices(n + 1, 0);
   std::vector<fmi3DependencyKind> kinds(n + 1);
   const fmi3ValueReference* vr = null_arrays ? nullptr : refs.data();
@@ -207,11 +205,11 @@ void Session3::opUnsupported(Instance& i) {
       break;
     case 9:
       fn = Fn::k3GetClock, calling(fn);
-      s = f.GetClock(i.c, vr, n, null_arrays ? nullptr : clocks.data());
+      s = f.GetClock(i.c, vr, n, null_arrays ? nullptr : clocks);
       break;
     case 10:
       fn = Fn::k3SetClock, calling(fn);
-      s = f.SetClock(i.c, vr, n, null_arrays ? nullptr : clocks.data());
+      s = f.SetClock(i.c, vr, n, null_arrays ? nullptr : clocks);
       break;
     case 11:
       fn = Fn::k3GetIntervalDecimal, calling(fn);

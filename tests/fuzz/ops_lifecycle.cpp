@@ -182,8 +182,8 @@ void Session::opExitInitializationMode(Instance& i) {
 void Session::opDoStep(Instance& i) {
   const Step d = drawStep(i, Fn::kDoStep);
   const fmi2Boolean no_set = prng_.chance(0.5) ? fmi2True : fmi2False;
-  const std::string call = "fmi2DoStep(" + formatReal(d.point) + ", " + formatReal(d.step) + ", " +
-                           flag(no_set) + ")";
+  const std::string call =
+      "fmi2DoStep(" + formatReal(d.point) + ", " + formatReal(d.step) + ", " + flag(no_set) + ")";
   const long before = i.sink->messages;
   calling(Fn::kDoStep, call);
   const fmi2Status s = ctx_.fmi.DoStep(i.c, d.point, d.step, no_set);
@@ -252,8 +252,8 @@ void Session::opTerminate(Instance& i) {
   const long before = i.sink->messages;
   calling(as(Fn::kTerminate));
   const fmi2Status s = callTerminate(i);
-  check(&i, as(Fn::kTerminate), named(Fn::kTerminate) + "()", s, allowed ? bit(fmi2OK) : bit(fmi2Error),
-        allowed ? "valid" : "state", before);
+  check(&i, as(Fn::kTerminate), named(Fn::kTerminate) + "()", s,
+        allowed ? bit(fmi2OK) : bit(fmi2Error), allowed ? "valid" : "state", before);
   if (s == fmi2OK) i.m.phase = Phase::kTerminated;
 }
 
@@ -261,7 +261,8 @@ void Session::opReset(Instance& i) {
   const long before = i.sink->messages;
   calling(as(Fn::kReset));
   const fmi2Status s = callReset(i);
-  check(&i, as(Fn::kReset), named(Fn::kReset) + "()", s, bit(fmi2OK), "allowed in every state", before);
+  check(&i, as(Fn::kReset), named(Fn::kReset) + "()", s, bit(fmi2OK), "allowed in every state",
+        before);
   if (s == fmi2OK) i.m = InstanceModel::initial(ctx_.md);
 }
 

@@ -80,7 +80,8 @@ void Session::opSetFMUstate(Instance& i, bool latest) {
     const long before = i.sink->messages;
     calling(as(Fn::kSetFMUstate));
     const fmi2Status s = callSetState(i, nullptr);
-    check(&i, as(Fn::kSetFMUstate), named(Fn::kSetFMUstate) + "(NULL)", s, bit(fmi2Error), "NULL state", before);
+    check(&i, as(Fn::kSetFMUstate), named(Fn::kSetFMUstate) + "(NULL)", s, bit(fmi2Error),
+          "NULL state", before);
     return;
   }
   const StateRecord& record = latest ? i.states.back() : i.states[prng_.below(i.states.size())];
@@ -141,8 +142,9 @@ void Session::opFreeFMUstate(Instance& i) {
   calling(as(Fn::kFreeFMUstate));
   const fmi2Status s = callFreeState(i, null_pointer ? nullptr : &state);
   check(&i, as(Fn::kFreeFMUstate),
-        null_pointer ? named(Fn::kFreeFMUstate) + "(NULL)" : named(Fn::kFreeFMUstate) + "(&(NULL state))", s,
-        null_pointer ? bit(fmi2OK) | bit(fmi2Error) : bit(fmi2OK), "a null pointer is ignored",
+        null_pointer ? named(Fn::kFreeFMUstate) + "(NULL)"
+                     : named(Fn::kFreeFMUstate) + "(&(NULL state))",
+        s, null_pointer ? bit(fmi2OK) | bit(fmi2Error) : bit(fmi2OK), "a null pointer is ignored",
         before);
 }
 
@@ -170,8 +172,8 @@ void Session::opSerialize(Instance& i) {
     const long before = i.sink->messages;
     calling(as(Fn::kSerializeFMUstate));
     const fmi2Status s = callSerialize(i, nullptr, buffer.data(), buffer.size());
-    check(&i, as(Fn::kSerializeFMUstate), named(Fn::kSerializeFMUstate) + "(NULL, buffer, 16)", s, bit(fmi2Error),
-          "NULL state", before);
+    check(&i, as(Fn::kSerializeFMUstate), named(Fn::kSerializeFMUstate) + "(NULL, buffer, 16)", s,
+          bit(fmi2Error), "NULL state", before);
     return;
   }
   const StateRecord& record = i.states[prng_.below(i.states.size())];
@@ -179,8 +181,8 @@ void Session::opSerialize(Instance& i) {
   long before = i.sink->messages;
   calling(as(Fn::kSerializedFMUstateSize));
   fmi2Status s = callStateSize(i, record.state, &size);
-  check(&i, as(Fn::kSerializedFMUstateSize), named(Fn::kSerializedFMUstateSize) + "(saved, &size)", s, bit(fmi2OK),
-        "a state of this instance", before);
+  check(&i, as(Fn::kSerializedFMUstateSize), named(Fn::kSerializedFMUstateSize) + "(saved, &size)",
+        s, bit(fmi2OK), "a state of this instance", before);
   if (s != fmi2OK || size == 0 || size > (1u << 30)) return;
   const double r = prng_.unit();
   std::size_t given = size;
@@ -278,10 +280,10 @@ void Session::opDeSerialize(Instance& i, bool latest) {
   calling(as(Fn::kDeSerializeFMUstate));
   const fmi2Status s =
       callDeserialize(i,
-                                   null_bytes     ? nullptr
-                                   : data.empty() ? &one
-                                                  : data.data(),
-                                   null_bytes ? 16 : data.size(), null_pointer ? nullptr : &state);
+                      null_bytes     ? nullptr
+                      : data.empty() ? &one
+                                     : data.data(),
+                      null_bytes ? 16 : data.size(), null_pointer ? nullptr : &state);
   const std::string call = named(Fn::kDeSerializeFMUstate) + "(" + damage + " bytes, " +
                            std::to_string(null_bytes ? 16 : data.size()) + ", " +
                            (null_pointer ? "NULL"

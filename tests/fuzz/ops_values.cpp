@@ -98,14 +98,16 @@ Counts Session::drawCounts(const std::vector<fmi2ValueReference>& refs, Admissio
   return c;
 }
 
-std::string Session::valuesCall(Fn fn, const std::vector<fmi2ValueReference>& refs,
-                                bool null_refs, const std::string& values, bool null_values,
+std::string Session::valuesCall(Fn fn, const std::vector<fmi2ValueReference>& refs, bool null_refs,
+                                const std::string& values, bool null_values,
                                 const Counts& counts) const {
   return std::string(fnName(fn)) + "(" + refsText(refs, null_refs) +
-         (null_values ? ", NULL" : values.empty() ? "" : ", " + values) +
-         (fmi3_ ? ", nValues=" + std::to_string(counts.given) + " of " +
-                      std::to_string(counts.right)
-                : "") +
+         (null_values      ? ", NULL"
+          : values.empty() ? ""
+                           : ", " + values) +
+         (fmi3_
+              ? ", nValues=" + std::to_string(counts.given) + " of " + std::to_string(counts.right)
+              : "") +
          ")";
 }
 
@@ -248,8 +250,8 @@ void Session::setValues(Instance& i, Fn fn, Type type, Draw draw, Call call) {
   const Counts counts = drawCounts(refs, a);
   values.resize(std::max<std::size_t>(counts.given, 1));  // nValues is what the FMU may read
   const bool null_refs = null_arrays && prng_.chance(0.5);
-  const std::string described = valuesCall(fn, refs, null_refs, "{" + text + "}", null_arrays,
-                                           counts);
+  const std::string described =
+      valuesCall(fn, refs, null_refs, "{" + text + "}", null_arrays, counts);
   const long before = i.sink->messages;
   calling(fn);
   const fmi2Status s = call(null_refs ? nullptr : refs.data(), refs.size(),

@@ -72,7 +72,7 @@ enum class Fn {
 #define VH_FUZZ_FN3(name) k3##name,
   VH_FUZZ_FMI3_FUNCTIONS(VH_FUZZ_FN3)
 #undef VH_FUZZ_FN3
-  kCount
+      kCount
 };
 const char* fnName(Fn fn);  // "fmi2DoStep", "fmi3DoStep"
 

@@ -31,14 +31,8 @@ const Operation<Session> kOperations[] = {
      Needs::kStates},
     {0.5, {}, [](Session& s, Instance& i) { s.opFreeFMUstate(i); }},
     {0.3, {}, [](Session& s, Instance& i) { s.opSerializedSize(i); }, Needs::kStates},
-    {0.6,
-     {0, 0, 1, 0, 0, 0},
-     [](Session& s, Instance& i) { s.opSerialize(i); },
-     Needs::kStates},
-    {0.6,
-     {0, 0, 1, 0, 0, 0},
-     [](Session& s, Instance& i) { s.opDeSerialize(i); },
-     Needs::kBytes},
+    {0.6, {0, 0, 1, 0, 0, 0}, [](Session& s, Instance& i) { s.opSerialize(i); }, Needs::kStates},
+    {0.6, {0, 0, 1, 0, 0, 0}, [](Session& s, Instance& i) { s.opDeSerialize(i); }, Needs::kBytes},
     {0.3, {0, 0, 1.5, 1, 0, 0}, [](Session& s, Instance& i) { s.opStateRoundTrip(i); }},
     {0.3, {}, [](Session& s, Instance&) { s.opInstantiateOdd(); }},
     {0.3, {}, [](Session& s, Instance& i) { s.opSecondInstanceOrFree(i); }},
@@ -51,7 +45,8 @@ const Operation<Session> kOperations[] = {
 bool runSequence(const Context& context, std::uint64_t seed, Report& report) {
   if (context.fmi3_interface) return runSequence3(context, seed, report);
   Session s(context, report, seed);
-  return runOperations(s, kOperations, [](Session& x) { x.opPlatformAndVersion(); }, report);
+  return runOperations(
+      s, kOperations, [](Session& x) { x.opPlatformAndVersion(); }, report);
 }
 
 }  // namespace vh::fuzz

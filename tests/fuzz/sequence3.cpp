@@ -44,7 +44,8 @@ const Operation<Session3> kOperations3[] = {
 
 bool runSequence3(const Context& context, std::uint64_t seed, Report& report) {
   Session3 s(context, report, seed);
-  return runOperations(s, kOperations3, [](Session3& x) { x.opVersion(); }, report);
+  return runOperations(
+      s, kOperations3, [](Session3& x) { x.opVersion(); }, report);
 }
 
 }  // namespace vh::fuzz

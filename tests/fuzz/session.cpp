@@ -489,36 +489,65 @@ void Session::opInstantiateValid(const std::string& label) {
     a.name = label + prng_.pick(odd_names);
   }
 
-  auto instance = std::make_unique<Instance>();
-  instance->label = label;
-  instance->sink = std::make_unique<LogSink>();
-  instance->sink->categories = &ctx_.md.log_categories;
-  instance->sink->label = instance->label.c_str();
-  instance->sink->echo = ctx_.verbose;
-  instance->has_logger = !a.logger_null;
+  std::unique_ptr<Instance> instance = newInstance(label, !a.logger_null);
   instance->callbacks.reset(new fmi2CallbackFunctions{
       a.logger_null ? nullptr : sinkLogger, a.memory_functions ? masterCalloc : nullptr,
       a.memory_functions ? masterFree : nullptr, nullptr, instance->sink.get()});
   calling(Fn::kInstantiate);
   instance->c = ctx_.fmi.Instantiate(a.name.c_str(), a.type, a.guid.c_str(), a.uri.c_str(),
                                      instance->callbacks.get(), a.visible, a.logging_on);
-  trace(instance.get(), Fn::kInstantiate, a.text(), instance->c ? fmi2OK : fmi2Error);
+  keepInstance(std::move(instance), Fn::kInstantiate, a.text());
+}
+
+std::unique_ptr<Instance> Session::newInstance(const std::string& label, bool has_logger) {
+  auto instance = std::make_unique<Instance>();
+  instance->label = label;
+  instance->sink = std::make_unique<LogSink>();
+  instance->sink->categories = &ctx_.md.log_categories;
+  instance->sink->label = instance->label.c_str();
+  instance->sink->echo = ctx_.verbose;
+  instance->has_logger = has_logger;
+  return instance;
+}
+
+void Session::keepInstance(std::unique_ptr<Instance> instance, Fn fn, const std::string& call) {
+  trace(instance.get(), fn, call, instance->c ? fmi2OK : fmi2Error);
   for (const std::string& what : instance->sink->malformed)
-    mismatch(instance.get(), Fn::kInstantiate, "malformed log message", what);
+    mismatch(instance.get(), fn, "malformed log message", what);
   instance->sink->malformed.clear();
   if (instance->c == nullptr) {
-    mismatch(nullptr, Fn::kInstantiate, "NULL for valid arguments", a.text());
+    mismatch(nullptr, fn, "NULL for valid arguments", call);
     return;
   }
   instance->m = InstanceModel::initial(ctx_.md);
   instances_.push_back(std::move(instance));
 }
 
+void Session::checkOdd(Fn fn, bool instance, Oddity outcome, const LogSink& sink, bool can_log,
+                       const std::string& call) {
+  for (const std::string& what : sink.malformed)
+    mismatch(nullptr, fn, "malformed log message", what + " (" + call + ")");
+  if (!instance && outcome == Oddity::kInstance)
+    mismatch(nullptr, fn, "NULL for valid arguments", call);
+  if (instance && outcome == Oddity::kNull)
+    mismatch(nullptr, fn, "an instance for arguments it must refuse", call);
+  if (!instance && can_log && sink.messages == 0)
+    mismatch(nullptr, fn, "NULL without a logged message", call);
+}
+
+LogSink Session::oddSink() const {
+  LogSink sink;
+  sink.categories = &ctx_.md.log_categories;
+  sink.label = "odd";
+  sink.echo = ctx_.verbose;
+  return sink;
+}
+
 void Session::opInstantiateOdd() {
   InstantiateArgs a;
   a.guid = ctx_.md.guid;
   a.uri = "file://" + ctx_.resources_directory;
-  enum Outcome { kNull, kEither, kInstance } outcome = kNull;
+  Oddity outcome = Oddity::kNull;
   const std::string& dir = ctx_.resources_directory;
   switch (prng_.below(22)) {
     case 0:
@@ -552,65 +581,62 @@ void Session::opInstantiateOdd() {
       break;
     case 9:
       a.name_null = true;
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 10:
       a.name = "";
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 11: {
       static const std::vector<std::string> escapes = {"%zz", "%g1", "%",   "%0", "%00",
                                                        "%2",  "%%",  "%-1", "%+f"};
       const std::string e = prng_.pick(escapes);
       a.uri = prng_.chance(0.5) ? "file://" + dir + e : "file://" + e + dir;
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     }
     case 12:
       a.uri = "file://" + dir + "/" + std::string(100000, 'x');
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 13:
       a.uri = prng_.chance(0.5) ? "file:resources" : "file:./fmu/VirtualHuman/resources";
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 14:
       a.uri = "file://localhost" + dir;
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 15:
       a.uri = dir;  // a path, not a URI
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 16:
       a.uri = "file:///nonexistent/resources";
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 17:
       a.callbacks_null = true;
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 18:
       a.logger_null = true;
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 19:
       a.uri = "file://" + dir + "/../resources/%2e%2e/resources";
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 20:
       a.uri = "FILE://" + dir;
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     default:
       a.name = prng_.chance(0.5) ? "%n%s%p" : std::string(70000, 'q');
-      outcome = kInstance;
+      outcome = Oddity::kInstance;
       break;
   }
-  LogSink sink;
-  sink.categories = &ctx_.md.log_categories;
-  sink.label = "odd";
-  sink.echo = ctx_.verbose;
+  LogSink sink = oddSink();
   const fmi2CallbackFunctions callbacks{a.logger_null ? nullptr : sinkLogger, nullptr, nullptr,
                                         nullptr, &sink};
   calling(Fn::kInstantiate);
@@ -619,14 +645,8 @@ void Session::opInstantiateOdd() {
       a.uri_null ? nullptr : a.uri.c_str(), a.callbacks_null ? nullptr : &callbacks, a.visible,
       a.logging_on);
   trace(nullptr, Fn::kInstantiate, a.text(), c ? fmi2OK : fmi2Error);
-  for (const std::string& what : sink.malformed)
-    mismatch(nullptr, Fn::kInstantiate, "malformed log message", what + " (" + a.text() + ")");
-  if (c == nullptr && outcome == kInstance)
-    mismatch(nullptr, Fn::kInstantiate, "NULL for valid arguments", a.text());
-  if (c != nullptr && outcome == kNull)
-    mismatch(nullptr, Fn::kInstantiate, "an instance for arguments it must refuse", a.text());
-  if (c == nullptr && !a.callbacks_null && !a.logger_null && sink.messages == 0)
-    mismatch(nullptr, Fn::kInstantiate, "NULL without a logged message", a.text());
+  checkOdd(Fn::kInstantiate, c != nullptr, outcome, sink, !a.callbacks_null && !a.logger_null,
+           a.text());
   if (c != nullptr) {
     calling(Fn::kFreeInstance);
     ctx_.fmi.FreeInstance(c);
@@ -649,7 +669,7 @@ void Session::opFreeInstance(Instance& instance) {
 
 void Session::opSecondInstanceOrFree(Instance& instance) {
   if (instances_.size() < 2 && prng_.chance(0.5))
-    opInstantiateValid(instances_[0]->label == "A" ? "B" : "A");
+    instantiateValid(instances_[0]->label == "A" ? "B" : "A");
   else
     opFreeInstance(instance);
 }

@@ -200,6 +200,7 @@ class Session {
   virtual fmi2Status callDeserialize(Instance& i, const fmi2Byte bytes[], size_t size,
                                      fmi2FMUstate* state);
   virtual void callFreeInstance(void* c);
+  virtual void instantiateValid(const std::string& label) { opInstantiateValid(label); }
   // The getters and setters; n_values is FMI 3.0's nValues (FMI 2.0: n). Booleans are FMI 2.0's
   // ints here (FMI 3.0's bools are converted).
   virtual fmi2Status callGetReal(Instance& i, const fmi2ValueReference vr[], size_t n,
@@ -231,6 +232,16 @@ class Session {
   void startExperiment(Instance& i, const Experiment& e);
   Step drawStep(Instance& i, Fn fn);
   void stepped(Instance& i, const Step& d, fmi2Status s, const std::string& call);
+
+  // Instantiation, for both interfaces: a new instance with its log sink; the instantiation's
+  // checks, and the instance kept if there is one; an odd instantiation's checks (can_log: the
+  // FMU had a logger to say why it refused).
+  enum class Oddity { kNull, kEither, kInstance };  // what odd arguments must give
+  std::unique_ptr<Instance> newInstance(const std::string& label, bool has_logger);
+  void keepInstance(std::unique_ptr<Instance> instance, Fn fn, const std::string& call);
+  void checkOdd(Fn fn, bool instance, Oddity outcome, const LogSink& sink, bool can_log,
+                const std::string& call);
+  LogSink oddSink() const;
 
   // Before each FMI call: tells the parent which one is under way.
   void calling(Fn fn, const std::string& call = "") { report_.calling(fnName(fn), call); }

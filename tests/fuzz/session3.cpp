@@ -112,15 +112,14 @@ fmi2Status Session3::callFreeState(Instance& i, fmi2FMUstate* state) {
 fmi2Status Session3::callStateSize(Instance& i, fmi2FMUstate state, size_t* size) {
   return VH_FUZZ_AS2(ctx_.fmi3.SerializedFMUStateSize(i.c, state, size));
 }
-fmi2Status Session3::callSerialize(Instance& i, fmi2FMUstate state, fmi2Byte bytes[],
-                                   size_t size) {
+fmi2Status Session3::callSerialize(Instance& i, fmi2FMUstate state, fmi2Byte bytes[], size_t size) {
   return VH_FUZZ_AS2(
       ctx_.fmi3.SerializeFMUState(i.c, state, reinterpret_cast<fmi3Byte*>(bytes), size));
 }
 fmi2Status Session3::callDeserialize(Instance& i, const fmi2Byte bytes[], size_t size,
                                      fmi2FMUstate* state) {
-  return VH_FUZZ_AS2(ctx_.fmi3.DeserializeFMUState(
-      i.c, reinterpret_cast<const fmi3Byte*>(bytes), size, state));
+  return VH_FUZZ_AS2(
+      ctx_.fmi3.DeserializeFMUState(i.c, reinterpret_cast<const fmi3Byte*>(bytes), size, state));
 }
 void Session3::callFreeInstance(void* c) {
   ctx_.fmi3.FreeInstance(c);
@@ -231,8 +230,8 @@ struct Instantiate3Args {
   }
 };
 
-void intermediateUpdate(fmi3InstanceEnvironment, fmi3Float64, fmi3Boolean, fmi3Boolean,
-                        fmi3Boolean, fmi3Boolean, fmi3Boolean*, fmi3Float64*) {}
+void intermediateUpdate(fmi3InstanceEnvironment, fmi3Float64, fmi3Boolean, fmi3Boolean, fmi3Boolean,
+                        fmi3Boolean, fmi3Boolean*, fmi3Float64*) {}
 
 }  // namespace
 
@@ -254,36 +253,20 @@ void Session3::opInstantiateValid(const std::string& label) {
                                                        "\xc3\xbc-umlaut", std::string(5000, 'n')};
     a.name = label + prng_.pick(odd_names);
   }
-  auto instance = std::make_unique<Instance>();
-  instance->label = label;
-  instance->sink = std::make_unique<LogSink>();
-  instance->sink->categories = &ctx_.md.log_categories;
-  instance->sink->label = instance->label.c_str();
-  instance->sink->echo = ctx_.verbose;
-  instance->has_logger = !a.logger_null;
+  std::unique_ptr<Instance> instance = newInstance(label, !a.logger_null);
   calling(Fn::k3InstantiateCoSimulation);
   instance->c = ctx_.fmi3.InstantiateCoSimulation(
       a.name.c_str(), a.token.c_str(), a.path.c_str(), a.visible, a.logging_on, false,
       a.early_return, nullptr, 0, instance->sink.get(), a.logger_null ? nullptr : sinkLogger3,
       a.intermediate_callback ? intermediateUpdate : nullptr);
-  trace(instance.get(), Fn::k3InstantiateCoSimulation, a.text(),
-        instance->c ? fmi2OK : fmi2Error);
-  for (const std::string& what : instance->sink->malformed)
-    mismatch(instance.get(), Fn::k3InstantiateCoSimulation, "malformed log message", what);
-  instance->sink->malformed.clear();
-  if (instance->c == nullptr) {
-    mismatch(nullptr, Fn::k3InstantiateCoSimulation, "NULL for valid arguments", a.text());
-    return;
-  }
-  instance->m = InstanceModel::initial(ctx_.md);
-  instances_.push_back(std::move(instance));
+  keepInstance(std::move(instance), Fn::k3InstantiateCoSimulation, a.text());
 }
 
 void Session3::opInstantiateOdd() {
   Instantiate3Args a;
   a.token = ctx_.md.guid;
   a.path = ctx_.resources_directory + "/";
-  enum Outcome { kNull, kEither, kInstance } outcome = kNull;
+  Oddity outcome = Oddity::kNull;
   const std::string& dir = ctx_.resources_directory;
   const fmi3ValueReference required[2] = {0, 1};
   switch (prng_.below(19)) {
@@ -315,27 +298,27 @@ void Session3::opInstantiateOdd() {
       break;
     case 8:
       a.path = "resources/";  // relative
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 9:
       a.name_null = true;
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 10:
       a.name = "";
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 11:
       a.path = "file://" + dir + "/";  // FMI 2.0's URI where FMI 3.0 wants a path
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 12:
       a.path = "/nonexistent/resources/";
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 13:
       a.path = dir + "/" + std::string(100000, 'x') + "/";
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 14:
       a.logger_null = true;
@@ -343,38 +326,28 @@ void Session3::opInstantiateOdd() {
       break;
     case 15:
       a.path = dir + "/../resources/./";
-      outcome = kEither;
+      outcome = Oddity::kEither;
       break;
     case 16:
       a.early_return = true;
       a.intermediate_callback = true;
-      outcome = kInstance;
+      outcome = Oddity::kInstance;
       break;
     default:
       a.name = prng_.chance(0.5) ? "%n%s%p" : std::string(70000, 'q');
-      outcome = kInstance;
+      outcome = Oddity::kInstance;
       break;
   }
-  LogSink sink;
-  sink.categories = &ctx_.md.log_categories;
-  sink.label = "odd";
-  sink.echo = ctx_.verbose;
+  LogSink sink = oddSink();
   calling(Fn::k3InstantiateCoSimulation);
   fmi3Instance c = ctx_.fmi3.InstantiateCoSimulation(
       a.name_null ? nullptr : a.name.c_str(), a.token_null ? nullptr : a.token.c_str(),
-      a.path_null ? nullptr : a.path.c_str(), a.visible, a.logging_on, a.event_mode,
-      a.early_return, a.n_intermediate > 0 ? required : nullptr, a.n_intermediate, &sink,
-      a.logger_null ? nullptr : sinkLogger3, a.intermediate_callback ? intermediateUpdate : nullptr);
+      a.path_null ? nullptr : a.path.c_str(), a.visible, a.logging_on, a.event_mode, a.early_return,
+      a.n_intermediate > 0 ? required : nullptr, a.n_intermediate, &sink,
+      a.logger_null ? nullptr : sinkLogger3,
+      a.intermediate_callback ? intermediateUpdate : nullptr);
   trace(nullptr, Fn::k3InstantiateCoSimulation, a.text(), c ? fmi2OK : fmi2Error);
-  const Fn fn = Fn::k3InstantiateCoSimulation;
-  for (const std::string& what : sink.malformed)
-    mismatch(nullptr, fn, "malformed log message", what + " (" + a.text() + ")");
-  if (c == nullptr && outcome == kInstance)
-    mismatch(nullptr, fn, "NULL for valid arguments", a.text());
-  if (c != nullptr && outcome == kNull)
-    mismatch(nullptr, fn, "an instance for arguments it must refuse", a.text());
-  if (c == nullptr && !a.logger_null && sink.messages == 0)
-    mismatch(nullptr, fn, "NULL without a logged message", a.text());
+  checkOdd(Fn::k3InstantiateCoSimulation, c != nullptr, outcome, sink, !a.logger_null, a.text());
   if (c != nullptr) {
     calling(Fn::k3FreeInstance);
     ctx_.fmi3.FreeInstance(c);
@@ -387,25 +360,17 @@ void Session3::opInstantiateOdd() {
         scheduled ? Fn::k3InstantiateScheduledExecution : Fn::k3InstantiateModelExchange;
     calling(other);
     fmi3Instance o =
-        scheduled ? ctx_.fmi3.InstantiateScheduledExecution(
-                        "odd", ctx_.md.guid.c_str(), a.path.c_str(), false, false, &sink,
-                        sinkLogger3, nullptr, nullptr, nullptr)
-                  : ctx_.fmi3.InstantiateModelExchange("odd", ctx_.md.guid.c_str(),
-                                                        a.path.c_str(), false, false, &sink,
-                                                        sinkLogger3);
+        scheduled ? ctx_.fmi3.InstantiateScheduledExecution("odd", ctx_.md.guid.c_str(),
+                                                            a.path.c_str(), false, false, &sink,
+                                                            sinkLogger3, nullptr, nullptr, nullptr)
+                  : ctx_.fmi3.InstantiateModelExchange("odd", ctx_.md.guid.c_str(), a.path.c_str(),
+                                                       false, false, &sink, sinkLogger3);
     trace(nullptr, other, std::string(fnName(other)) + "(valid arguments)", o ? fmi2OK : fmi2Error);
     if (o != nullptr) {
       mismatch(nullptr, other, "an instance of an interface the FMU does not provide", "");
       ctx_.fmi3.FreeInstance(o);
     }
   }
-}
-
-void Session3::opSecondInstanceOrFree(Instance& instance) {
-  if (instances_.size() < 2 && prng_.chance(0.5))
-    opInstantiateValid(instances_[0]->label == "A" ? "B" : "A");
-  else
-    opFreeInstance(instance);
 }
 
 void Session3::opNullInstance() {

@@ -17,8 +17,7 @@ class Session3 : public Session {
 
   void opInstantiateValid(const std::string& label);
   void opInstantiateOdd();  // arguments that are refused, or odd ones that may be accepted
-  void opSecondInstanceOrFree(Instance& instance);
-  void opNullInstance();  // a function with instance = NULL
+  void opNullInstance();    // a function with instance = NULL
   void opVersion();
   // ops3_lifecycle.cpp
   void opEnterInitializationMode(Instance& i);  // with the experiment's arguments
@@ -28,6 +27,7 @@ class Session3 : public Session {
 
  private:
   Fn as(Fn fmi2) const override;
+  void instantiateValid(const std::string& label) override { opInstantiateValid(label); }
   fmi2Status callSetDebugLogging(Instance& i, bool on, size_t n,
                                  const fmi2String categories[]) override;
   fmi2Status callExitInitializationMode(Instance& i) override;
@@ -37,8 +37,7 @@ class Session3 : public Session {
   fmi2Status callSetState(Instance& i, fmi2FMUstate state) override;
   fmi2Status callFreeState(Instance& i, fmi2FMUstate* state) override;
   fmi2Status callStateSize(Instance& i, fmi2FMUstate state, size_t* size) override;
-  fmi2Status callSerialize(Instance& i, fmi2FMUstate state, fmi2Byte bytes[],
-                           size_t size) override;
+  fmi2Status callSerialize(Instance& i, fmi2FMUstate state, fmi2Byte bytes[], size_t size) override;
   fmi2Status callDeserialize(Instance& i, const fmi2Byte bytes[], size_t size,
                              fmi2FMUstate* state) override;
   void callFreeInstance(void* c) override;
@@ -64,8 +63,8 @@ class Session3 : public Session {
   // The FMU's time, read as the independent variable; false if it cannot be read.
   bool readTime(Instance& i, double& t, const std::string& why);
 
-  std::size_t output_values_ = 0;    // the values the Float64 outputs hold
-  fmi3ValueReference time_vr_ = 0;   // the independent variable
+  std::size_t output_values_ = 0;   // the values the Float64 outputs hold
+  fmi3ValueReference time_vr_ = 0;  // the independent variable
   bool has_time_ = false;
 };
 
