@@ -18,6 +18,7 @@ namespace {
 
 using vh::fmu::variables;
 using vh::test::Fmu;
+using vh::test::lifeCycleLogsEachCallOnce2;
 using vh::test::Log;
 using vh::test::logger;
 using vh::test::vr;
