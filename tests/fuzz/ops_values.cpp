@@ -118,9 +118,9 @@ bool Session::getValues(Instance& i, Fn fn, Type type, Call call,
   refs = drawReferences(type, false);
   const bool null_arrays = !refs.empty() && prng_.chance(0.05);
   Admission a = admit(ctx_.md, i.m, fn, type, refs, null_arrays, false);
+  counts = drawCounts(refs, a);
   const bool valid = a.expected == bit(fmi2OK);
   if (a.may_need_build && valid) a.expected |= bit(fmi2Error);
-  counts = drawCounts(refs, a);
   values.assign(counts.given + kCanary, T{});  // NULL strings, zeros: what was written shows
   fillCanary(values, counts.given);
   const bool null_refs = null_arrays && prng_.chance(0.5);
