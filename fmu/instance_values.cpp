@@ -7,12 +7,6 @@
 #include "multibody/urdf_file.hpp"
 
 namespace vh::fmu {
-namespace {
-
-constexpr unsigned kReadable = kInitialization | kStepComplete | kStepFailed | kTerminated | kError;
-constexpr unsigned kSettable = kInstantiated | kInitialization | kStepComplete;
-
-}  // namespace
 
 std::string Instance::label(const Variable& v) const {
   return dialect_.arrays ? fmi3Name(v) : v.name;

@@ -12,14 +12,21 @@
 #include <vector>
 
 #include "fmu_fixture.hpp"
+#include "logged_once.hpp"
 
 namespace {
 
 using vh::fmu::variables;
 using vh::test::Fmu;
+using vh::test::lifeCycleLogsEachCallOnce2;
 using vh::test::Log;
 using vh::test::logger;
 using vh::test::vr;
+
+TEST(FmuApi, WithLoggingOnEveryCallLogsItsCallOnce) {
+  lifeCycleLogsEachCallOnce2(
+      {vh::fmu::interfaceGuid(), VH_URDF_DIRECTORY, vr("com.kp"), 1100.0, vr("energy.U_com")});
+}
 
 TEST(FmuApi, InstantiatesStandsAndTerminates) {
   Fmu fmu;
