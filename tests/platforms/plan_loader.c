@@ -24,15 +24,21 @@
 #ifdef _WIN32
 #include <windows.h>
 typedef HMODULE Library;
-static Library open_library(const char* path) { return LoadLibraryA(path); }
+static Library open_library(const char* path) {
+  return LoadLibraryA(path);
+}
 static void* symbol(Library library, const char* name) {
   return (void*)GetProcAddress(library, name);
 }
 #else
 #include <dlfcn.h>
 typedef void* Library;
-static Library open_library(const char* path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
-static void* symbol(Library library, const char* name) { return dlsym(library, name); }
+static Library open_library(const char* path) {
+  return dlopen(path, RTLD_NOW | RTLD_LOCAL);
+}
+static void* symbol(Library library, const char* name) {
+  return dlsym(library, name);
+}
 #endif
 
 enum { kMaxValues = 256, kMaxText = 4096 };
@@ -136,12 +142,12 @@ static void fmi2_log(void* env, const char* name, fmi2Status status, const char*
 }
 
 /* name##Fn is the function's pointer type (typedefs below: a macro argument holds no commas). */
-#define LOAD(name)                                   \
+#define LOAD(name)                                  \
   name##Fn name = (name##Fn)symbol(library, #name); \
   if (!name) return fail("%s does not export %s", plan->binary, #name)
-#define CHECK(call)                                             \
-  do {                                                          \
-    int status_ = (call);                                       \
+#define CHECK(call)                                                 \
+  do {                                                              \
+    int status_ = (call);                                           \
     if (status_ > 1) return fail("%s returned %d", #call, status_); \
   } while (0)
 
@@ -199,9 +205,9 @@ static void fmi3_log(void* env, fmi3Status status, const char* category, const c
 }
 
 typedef fmi3Instance (*fmi3InstantiateCoSimulationFn)(const char*, const char*, const char*,
-                                                       unsigned char, unsigned char, unsigned char,
-                                                       unsigned char, const unsigned int*, size_t,
-                                                       void*, fmi3Logger, void*);
+                                                      unsigned char, unsigned char, unsigned char,
+                                                      unsigned char, const unsigned int*, size_t,
+                                                      void*, fmi3Logger, void*);
 typedef fmi3Status (*fmi3EnterInitializationModeFn)(fmi3Instance, unsigned char, double, double,
                                                     unsigned char, double);
 typedef fmi3Status (*fmi3ExitInitializationModeFn)(fmi3Instance);
@@ -241,8 +247,8 @@ static int run_fmi3(Library library, const Plan* plan) {
     double last = 0.0;
     CHECK(fmi3DoStep(c, (double)k * plan->step, plan->step, 1, &event, &terminate, &early, &last));
     if (terminate) return fail("fmi3DoStep asked to terminate at step %ld", k);
-    CHECK(fmi3GetFloat64(c, plan->output_vr, (size_t)plan->n_output, values,
-                         (size_t)plan->n_output));
+    CHECK(
+        fmi3GetFloat64(c, plan->output_vr, (size_t)plan->n_output, values, (size_t)plan->n_output));
     print_row((double)(k + 1) * plan->step, values, plan->n_output);
   }
   CHECK(fmi3Terminate(c));

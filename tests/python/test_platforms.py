@@ -299,3 +299,21 @@ def test_binary_runs_like_the_native_one(fmu, directory, platform, where, unpack
         assert deviation <= COM_TOLERANCE
     else:
         assert deviation <= BOX_TOLERANCE * max(1.0, float(np.max(np.abs(native[:, 1:]))))
+
+
+@pytest.mark.parametrize("fmu", list(FMUS))
+def test_every_binary_has_its_licenses_in_the_fmu(fmu):
+    """For each binary the FMU carries, the manifest its tree wrote (cmake/licenses.cmake): the
+    texts of every component it links are in the FMU's documentation/licenses/."""
+    import json
+
+    manifest_name = fmu.replace("-aarch64.fmu", ".fmu")
+    with zipfile.ZipFile(dist_fmu(fmu)) as archive:
+        names = set(archive.namelist())
+    for directory, platform in FMUS[fmu][2].items():
+        manifest = json.loads((TREES[platform] / "licenses" / f"{manifest_name}.json").read_text())
+        for component in manifest["components"]:
+            for file in manifest["table"][component]["files"]:
+                assert f"documentation/licenses/{file}" in names, \
+                    f"{fmu}: {directory}'s {component} has no {file}"
+    assert "documentation/licenses/README.txt" in names
