@@ -14,7 +14,7 @@ bash "$scripts/setup_cross.sh"
 source "$scripts/setup_lib.sh"
 
 install_debian_packages libgtest-dev clang-format mmdebstrap chromium libtbb12 wine wine64 \
-  qemu-user libc6-arm64-cross binutils-mingw-w64-x86-64
+  qemu-user libc6-arm64-cross
 install_python_requirements requirements.txt
 
 # The roots in which the FMUs run with nothing but glibc: Debian 12 (the native build's FMU,

@@ -45,7 +45,18 @@ endif()
 execute_process(COMMAND "${VH_ZIG}" version OUTPUT_VARIABLE zig_version
   OUTPUT_STRIP_TRAILING_WHITESPACE)
 # Named *clang*, so that ccache knows the compiler's options; the zig version in the text, so
-# that ccache (compiler_check=content) tells two zig releases apart.
+# that ccache (compiler_check=content) tells two zig releases apart. Zig is named relative to the
+# wrapper when both are in the source tree, so that the wrappers of every clone read the same and
+# ccache serves a fresh clone from what another compiled.
+get_filename_component(source_root "${CMAKE_CURRENT_LIST_DIR}/../.." ABSOLUTE)
+file(RELATIVE_PATH zig_from_wrappers "${VH_ZIG_WRAPPERS}" "${VH_ZIG}")
+file(RELATIVE_PATH wrappers_in_source "${source_root}" "${VH_ZIG_WRAPPERS}")
+file(RELATIVE_PATH zig_in_source "${source_root}" "${VH_ZIG}")
+if(NOT wrappers_in_source MATCHES "^\\.\\./" AND NOT zig_in_source MATCHES "^\\.\\./")
+  set(zig_command "\"$(dirname \"$0\")/${zig_from_wrappers}\"")
+else()
+  set(zig_command "\"${VH_ZIG}\"")
+endif()
 foreach(tool cc:zig-clang c++:zig-clang++ ar:zig-ar ranlib:zig-ranlib)
   string(REPLACE ":" ";" tool "${tool}")
   list(GET tool 0 command)
@@ -54,7 +65,7 @@ foreach(tool cc:zig-clang c++:zig-clang++ ar:zig-ar ranlib:zig-ranlib)
   if(command MATCHES "^c")
     set(target_option " -target ${VH_ZIG_TARGET}")
   endif()
-  set(text "#!/bin/sh\n# zig ${zig_version}\nexec \"${VH_ZIG}\" ${command}${target_option} \"$@\"\n")
+  set(text "#!/bin/sh\n# zig ${zig_version}\nexec ${zig_command} ${command}${target_option} \"$@\"\n")
   set(wrapper "${VH_ZIG_WRAPPERS}/${name}")
   set(have "")
   if(EXISTS "${wrapper}")
@@ -67,6 +78,16 @@ foreach(tool cc:zig-clang c++:zig-clang++ ar:zig-ar ranlib:zig-ranlib)
   endif()
 endforeach()
 
+# CMake's Windows platform files enable the resource compiler for every GNU-like compiler: binutils'
+# windres (Debian's binutils-mingw-w64-x86-64) stands for it; nothing of ours has resources.
+if(CMAKE_SYSTEM_NAME STREQUAL "Windows")
+  find_program(VH_WINDRES x86_64-w64-mingw32-windres)
+  if(NOT VH_WINDRES)
+    message(FATAL_ERROR "zig.cmake: x86_64-w64-mingw32-windres is missing (Debian's "
+      "binutils-mingw-w64-x86-64: scripts/setup_cross.sh installs it)")
+  endif()
+  set(CMAKE_RC_COMPILER "${VH_WINDRES}")
+endif()
 set(CMAKE_C_COMPILER "${VH_ZIG_WRAPPERS}/zig-clang")
 set(CMAKE_CXX_COMPILER "${VH_ZIG_WRAPPERS}/zig-clang++")
 set(CMAKE_AR "${VH_ZIG_WRAPPERS}/zig-ar" CACHE FILEPATH "Archiver" FORCE)

@@ -11,8 +11,10 @@ vh_fmu_binary(Box Box ${CMAKE_SOURCE_DIR}/fmu/fmi2/fmi2_functions.cpp
 vh_fmu_binary(Box_fmi3 Box ${CMAKE_SOURCE_DIR}/fmu/fmi3/fmi3_functions.cpp
   ${CMAKE_SOURCE_DIR}/fmu/fmi3/exported_symbols.map vh_box_fmu)
 # Both are Box.so (the modelIdentifier): the FMI 3.0 one in a directory of its own.
+# (A DLL is a runtime artefact, with an import library beside it: those in fmi3/ too.)
 set_target_properties(Box_fmi3 PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fmi3
-  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fmi3)
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fmi3
+  ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fmi3)
 
 # Each FMU: modelDescription.xml from the table, the binary, the documentation (with the licenses
 # of what the binary holds).

@@ -95,7 +95,7 @@ std::vector<BoxVariable> buildTable() {
               "Velocity of the " + word + " hand (world " + kAxes[i] +
                   "), held over the step: the hand moves on with it");
     for (int i = 0; i < 3; ++i)
-      b.input(h, hand + ".rotation." + kAxes[i], "rad", -M_PI, M_PI, 0.0,
+      b.input(h, hand + ".rotation." + kAxes[i], "rad", -EIGEN_PI, EIGEN_PI, 0.0,
               "Orientation of the " + word + " hand frame, rotation vector (" + kAxes[i] +
                   "): R_hand = exp([r]x)");
     for (int i = 0; i < 3; ++i)

@@ -31,7 +31,7 @@ void addTargetInputs(Builder& b) {
     const bool left = hand[0] == 'l';
     for (int i = 0; i < 3; ++i)
       b.input(
-          std::string("target.") + hand + ".rotation." + kAxes[i], -M_PI, M_PI,
+          std::string("target.") + hand + ".rotation." + kAxes[i], -EIGEN_PI, EIGEN_PI,
           left ? [](F& f, int k) -> double& { return f.inputs.targets.lhand_rotation[k]; }
                : [](F& f, int k) -> double& { return f.inputs.targets.rhand_rotation[k]; },
           i,

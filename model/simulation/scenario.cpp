@@ -47,7 +47,7 @@ ControllerTargets scenarioTargets(Scenario scenario, const ClosedLoop& loop) {
   switch (scenario) {
     case Scenario::kPalm:
       t.rhand = {t.com.x() + kPalmReach, t.rhand.y(), shoulder_height};
-      t.rhand_rotation = Eigen::Vector3d(M_PI, 0.0, 0.0);  // 180 deg about the forward axis
+      t.rhand_rotation = Eigen::Vector3d(EIGEN_PI, 0.0, 0.0);  // 180 deg about the forward axis
       break;
     case Scenario::kFront:
       t.lhand = {t.com.x() + 2.0, t.lhand.y(), shoulder_height};
