@@ -19,6 +19,7 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 import tempfile
 import zipfile
 from pathlib import Path
@@ -26,9 +27,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import vhfmu
-
 REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "examples"))
+import vhfmu  # noqa: E402
 DIST = Path(os.environ.get("VH_DIST_DIR", REPO / "dist"))
 TREES = {p: REPO / f"build-{p}" for p in ("x86_64-linux", "aarch64-linux", "x86_64-windows")}
 GLIBC_BOUND = (2, 17)
@@ -39,7 +40,7 @@ GLIBC_LIBRARIES = {"libc.so.6", "libm.so.6", "libdl.so.2", "libpthread.so.0", "l
 WINDOWS_SYSTEM_DLL = re.compile(r"^(kernel32|ntdll|advapi32|bcrypt|ucrtbase|msvcrt|"
                                 r"api-ms-win-[a-z0-9-]+)\.dll$", re.IGNORECASE)
 AARCH64_GLIBC = Path("/usr/aarch64-linux-gnu")  # libc6-arm64-cross
-DURATION = 2.0
+DURATION = float(os.environ.get("VH_PLATFORM_SECONDS", "2"))  # s: S1 is 10 s; 2 in CI
 STEP = 0.01
 COM_TOLERANCE = 1e-6  # m
 BOX_TOLERANCE = 1e-6  # relative to the largest magnitude of an output
@@ -131,8 +132,13 @@ def test_fmpy_lists_every_platform_and_validates(fmu):
     import fmpy
     from fmpy.validation import validate_fmu
 
-    platforms = set(fmpy.supported_platforms(str(dist_fmu(fmu))))
-    assert platforms >= set(FMUS[fmu][2]), platforms
+    # fmpy 0.3.32 has a name for linux64 and win64 (FMI 3.0's x86_64 folders too), none for
+    # aarch64-linux
+    named = {"linux64": "linux64", "win64": "win64", "x86_64-linux": "linux64",
+             "x86_64-windows": "win64"}
+    platforms = fmpy.supported_platforms(str(dist_fmu(fmu)))
+    print(f"\n{fmu}: fmpy lists {platforms}")
+    assert set(platforms) == {named[f] for f in FMUS[fmu][2] if f in named}, platforms
     assert validate_fmu(str(dist_fmu(fmu))) == []
 
 
@@ -225,7 +231,7 @@ def wine_env(tmp_path_factory):
 @pytest.fixture(scope="module")
 def debian11_root(repo):
     root = repo / ".cache" / "debian11-essential"
-    if not (root / "usr" / "lib" / "x86_64-linux-gnu" / "libc.so.6").is_file():
+    if not (root / "lib" / "x86_64-linux-gnu" / "libc.so.6").is_file():  # /usr not merged in 11
         pytest.fail(f"{root} is not a Debian root: run scripts/setup.sh (it builds it)")
     return root
 
@@ -269,7 +275,7 @@ def run_on_platform(fmu, directory, platform, where, unpacked, md, inputs, outpu
             (inside / "plan.txt").write_text(plan)
             return run_plan(prefix + ["chroot", str(root), str(seen / "loader"),
                                       str(seen / "plan.txt")], plan, inside,
-                            {"PATH": "/usr/bin:/bin", "LANG": "C"})
+                            {"PATH": "/usr/sbin:/usr/bin:/sbin:/bin", "LANG": "C"})
         finally:
             shutil.rmtree(inside)
     finally:
