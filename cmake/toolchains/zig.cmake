@@ -19,6 +19,11 @@ if(VH_ZIG_TARGET MATCHES "^x86_64-linux")
 elseif(VH_ZIG_TARGET MATCHES "^aarch64-linux")
   set(CMAKE_SYSTEM_NAME Linux)
   set(CMAKE_SYSTEM_PROCESSOR aarch64)
+  # clang fuses a * b + c into one fused multiply-add where the target has one (aarch64 always
+  # does, x86_64's baseline never): rounded once instead of twice, which moved S1's CoM by 2e-6 m
+  # in 10 s. Not fused, aarch64 computes what x86_64 computes.
+  set(CMAKE_C_FLAGS_INIT "-ffp-contract=off")
+  set(CMAKE_CXX_FLAGS_INIT "-ffp-contract=off")
 elseif(VH_ZIG_TARGET MATCHES "^x86_64-windows-gnu")
   set(CMAKE_SYSTEM_NAME Windows)
   set(CMAKE_SYSTEM_PROCESSOR AMD64)
