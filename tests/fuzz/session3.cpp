@@ -134,11 +134,14 @@ fmi2Status Session3::callGetInteger(Instance& i, const fmi2ValueReference vr[], 
 }
 fmi2Status Session3::callGetBoolean(Instance& i, const fmi2ValueReference vr[], size_t n,
                                     int values[], size_t n_values) {
-  // A bool buffer of exactly nValues (the sanitizers see a write past it).
-  std::unique_ptr<bool[]> bools = toBools(nullptr, n_values);
+  // A bool buffer of exactly nValues (the sanitizers see a write past it), holding what the
+  // caller's buffer held (a bool read before the FMU wrote it must be a bool). Copied back only
+  // when the FMU wrote it: a refused call leaves the caller's values as they were.
+  std::unique_ptr<bool[]> bools = toBools(values, n_values);
   const fmi3Status s =
       ctx_.fmi3.GetBoolean(i.c, vr, n, values != nullptr ? bools.get() : nullptr, n_values);
-  for (size_t k = 0; values != nullptr && k < n_values; ++k) values[k] = bools[k] ? 1 : 0;
+  if (s == fmi3OK || s == fmi3Warning)
+    for (size_t k = 0; values != nullptr && k < n_values; ++k) values[k] = bools[k] ? 1 : 0;
   return VH_FUZZ_AS2(s);
 }
 fmi2Status Session3::callGetString(Instance& i, const fmi2ValueReference vr[], size_t n,
