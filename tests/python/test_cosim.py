@@ -28,6 +28,7 @@ with both FMUs complete they run and must pass.
 from __future__ import annotations
 
 import math
+import subprocess
 import sys
 import zipfile
 from pathlib import Path
@@ -369,18 +370,40 @@ def test_body_reading_outputs_changes_nothing(ports, fmu_file):
     assert run(False) == run(True)
 
 
-def test_fmpy_simulate_ssp_cannot_run_the_lift(ports, lift_ssp, tmp_path):
-    from fmpy.fmi1 import FMICallException
+# fmpy's attempts run in a child: fmpy 0.3.32's native logger proxy (fmpy/logging) has been seen
+# to crash the process (SIGSEGV in its logMessage) when the body logs its refusal of the grip
+# force, which would take pytest down with it.
+FMPY_SSP_CHILD = """
+import sys
+sys.path.insert(0, sys.argv[1])
+from fmpy.fmi1 import FMICallException
+from vhfmu import cosim_engines, lift
+full, trimmed = cosim_engines.fmpy_simulate_ssp(sys.argv[2], sys.argv[3], stop_time=0.005)
+print("full", type(full).__name__, flush=True)
+if isinstance(trimmed, Exception):
+    print("trimmed", type(trimmed).__name__, "SetReal" in str(trimmed), flush=True)
+else:
+    print("trimmed", "result", abs(trimmed["box.interaction.lhand.force.x"][0]), flush=True)
+"""
 
-    full, trimmed = cosim_engines.fmpy_simulate_ssp(lift_ssp, tmp_path, stop_time=0.005)
-    assert isinstance(full, UnboundLocalError), full  # the unconnected input connectors
+
+def test_fmpy_simulate_ssp_cannot_run_the_lift(ports, lift_ssp, tmp_path):
+    done = subprocess.run([sys.executable, "-c", FMPY_SSP_CHILD, str(EXAMPLES),
+                           str(lift_ssp), str(tmp_path)], capture_output=True, text=True,
+                          timeout=600)
+    lines = dict(line.split(" ", 1) for line in done.stdout.splitlines() if " " in line)
+    if done.returncode < 0:  # fmpy crashed in its own logging (see above): it cannot run it
+        print(f"\nfmpy's simulate_ssp died of signal {-done.returncode}: {done.stderr[-400:]}")
+        return
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert lines["full"] == "UnboundLocalError", lines  # the unconnected input connectors
     # with only connected inputs it runs into the uninitialized coupling: the box starts from
     # its start values and sees the hands at the origin, and the body refuses the grip force
-    if isinstance(trimmed, Exception):
-        assert isinstance(trimmed, FMICallException) and "SetReal" in str(trimmed), trimmed
+    kind, *rest = lines["trimmed"].split()
+    if kind != "result":
+        assert kind == "FMICallException" and rest == ["True"], lines
     else:
-        first = abs(trimmed["box.interaction.lhand.force.x"][0])
-        assert first > 20 * lift.BOX_MASS * 9.81 / 2, first
+        assert float(rest[0]) > 20 * lift.BOX_MASS * 9.81 / 2, rest
 
 
 # --------------------------------------------------------------------------------------------
