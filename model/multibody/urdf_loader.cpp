@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 
@@ -24,6 +25,53 @@ std::string where(const std::string& path, const TiXmlElement* e) {
   return "URDF '" + path + "', line " + std::to_string(e->Row()) + ", <" + e->Value() + ">";
 }
 
+// urdfdom drops what it cannot read inside a <link> (an <origin>, a <mass>, a geometry) with only
+// a message on stderr and keeps the link, with a zero mass or without the collision shape. So the
+// numbers of a link are checked here first, naming the element, the attribute and its text.
+struct NumberAttribute {
+  const char* element;
+  const char* attribute;
+  int count;
+  bool required;
+};
+constexpr NumberAttribute kLinkNumbers[] = {
+    {"origin", "xyz", 3, false},    {"origin", "rpy", 3, false}, {"mass", "value", 1, true},
+    {"inertia", "ixx", 1, true},    {"inertia", "ixy", 1, true}, {"inertia", "ixz", 1, true},
+    {"inertia", "iyy", 1, true},    {"inertia", "iyz", 1, true}, {"inertia", "izz", 1, true},
+    {"sphere", "radius", 1, true},  {"box", "size", 3, true},    {"cylinder", "radius", 1, true},
+    {"cylinder", "length", 1, true}};
+
+bool isNumberList(const char* text, int count) {
+  int found = 0;
+  const char* p = text;
+  while (true) {
+    while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') ++p;
+    if (*p == '\0') break;
+    char* end = nullptr;
+    std::strtod(p, &end);
+    if (end == p || (*end != '\0' && *end != ' ' && *end != '\t' && *end != '\n' && *end != '\r'))
+      return false;
+    ++found;
+    p = end;
+  }
+  return found == count;
+}
+
+void checkLinkNumbers(const std::string& path, const TiXmlElement* e) {
+  for (const NumberAttribute& n : kLinkNumbers) {
+    if (std::string(e->Value()) != n.element) continue;
+    const char* text = e->Attribute(n.attribute);
+    if (!text && !n.required) continue;
+    if (!text) throw ModelError(where(path, e) + " has no " + n.attribute + " attribute");
+    if (!isNumberList(text, n.count))
+      throw ModelError(
+          where(path, e) + " " + n.attribute + "='" + text + "' is not " +
+          (n.count == 1 ? std::string("a number") : std::to_string(n.count) + " numbers"));
+  }
+  for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+    checkLinkNumbers(path, c);
+}
+
 // urdfdom reports why it rejects a file only through console_bridge (stderr); these checks
 // catch the common structural mistakes first so that the error names the element.
 void checkStructure(const std::string& path, const std::string& text) {
@@ -44,6 +92,7 @@ void checkStructure(const std::string& path, const std::string& text) {
     if (name.empty()) throw ModelError(where(path, l) + " has no name attribute");
     if (!links.insert(name).second)
       throw ModelError(where(path, l) + " name '" + name + "' is used twice");
+    checkLinkNumbers(path, l);
   }
   for (const TiXmlElement* j = robot->FirstChildElement("joint"); j;
        j = j->NextSiblingElement("joint")) {

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 
 #include "dynamics/aba.hpp"
 #include "dynamics/center_of_mass.hpp"
+#include "dynamics/crba.hpp"
 #include "dynamics/energy.hpp"
 #include "dynamics/jacobians.hpp"
 #include "dynamics/rnea.hpp"
@@ -117,6 +119,28 @@ std::vector<ContactPoint> contactPoints(const Model& model) {
   return points;
 }
 
+// Every joint must move some inertia: a revolute joint whose links beyond it carry no mass about
+// its axis (a leaf link without <inertial>, or one urdfdom read without it) makes the joint-space
+// inertia singular, and the dynamics would be NaN. Checked at the neutral configuration, where
+// the diagonal of M is the subtree's inertia about each joint's axis.
+void checkEveryJointMovesInertia(const Model& model) {
+  Data data(model);
+  const Eigen::MatrixXd& M = crba(model, data, model.neutralConfiguration());
+  const double scale = M.diagonal().maxCoeff();
+  for (int i = Model::kRootNv; i < model.nv; ++i) {
+    if (!(M(i, i) > 1e-12 * scale)) {
+      const int body = i - Model::kRootNv + 1;
+      throw ModelError("model '" + model.source + "': joint '" + model.joint_names[body] +
+                       "' moves no inertia (link '" + model.body_names[body] +
+                       "' and the links beyond it carry no mass about its axis): the dynamics "
+                       "would be singular");
+    }
+  }
+  if (Eigen::LLT<Eigen::MatrixXd>(M).info() != Eigen::Success)
+    throw ModelError("model '" + model.source +
+                     "': the joint-space inertia is not positive definite at the neutral pose");
+}
+
 }  // namespace
 
 Plant::Plant(Model body, const PlantParameters& parameters)
@@ -125,6 +149,7 @@ Plant::Plant(Model body, const PlantParameters& parameters)
       body_contact(bodyContactLaw(parameters)),
       contacts(contactPoints(model)),
       layout(model, contactCount()) {
+  checkEveryJointMovesInertia(model);
   for (const ContactPoint& c : contacts)
     if (std::find(contact_bodies.begin(), contact_bodies.end(), c.body) == contact_bodies.end())
       contact_bodies.push_back(c.body);

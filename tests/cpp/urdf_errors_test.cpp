@@ -1,8 +1,11 @@
 // A bad URDF gives a ModelError that names the file, the element and the value; never a crash.
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include "model_fixture.hpp"
 #include "multibody/model_error.hpp"
+#include "plant/plant.hpp"
 
 namespace vh::test {
 namespace {
@@ -127,6 +130,57 @@ TEST(UrdfErrors, SmallValidTreeLoads) {
   EXPECT_EQ(model.nv, 7);
   EXPECT_EQ(model.nq, 8);
   EXPECT_DOUBLE_EQ(model.total_mass, 2.0);
+}
+
+// A number urdfdom cannot read inside a link: it would only log it and keep the link with a zero
+// mass (an <inertial> <origin>) or without the shape (a <collision> geometry). Refused by name.
+TEST(UrdfErrors, UnreadableNumberInALinkNamesTheElementAndItsText) {
+  struct Case {
+    std::string from, to, expected;
+  };
+  const Case cases[] = {
+      {"<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n  <mass",
+       "<origin xyz=\"0 0 0\" rpy=\"0 abc 0\"/>\n  <mass",
+       "<origin> rpy='0 abc 0' is not 3 numbers"},
+      {"<mass value=\"1\"/>", "<mass value=\"1 kg\"/>", "<mass> value='1 kg' is not a number"},
+      {"<mass value=\"1\"/>", "<mass/>", "<mass> has no value attribute"},
+      {"</inertial>",
+       "</inertial><collision><geometry><sphere radius=\"0.1.2\"/></geometry></collision>",
+       "<sphere> radius='0.1.2' is not a number"},
+      {"</inertial>", "</inertial><collision><geometry><box size=\"1 1\"/></geometry></collision>",
+       "<box> size='1 1' is not 3 numbers"}};
+  for (const Case& c : cases) {
+    std::string b = link("b");
+    b.replace(b.find(c.from), c.from.size(), c.to);
+    const std::string path =
+        writeUrdf("numbers", robot(link("a") + b + joint("j1", "revolute", "a", "b")));
+    const std::string msg = loadError(path);
+    EXPECT_NE(msg.find(path + "', line "), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.expected), std::string::npos) << msg;
+  }
+}
+
+// A leaf link without <inertial> on a revolute joint leaves the joint moving no inertia: refused
+// by the plant with the joint named, not simulated into NaN.
+TEST(UrdfErrors, JointMovingNoInertiaIsRefusedByName) {
+  std::ifstream in(VH_DEFAULT_URDF);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t link = text.find("<link name=\"r_toe\">");
+  ASSERT_NE(link, std::string::npos);
+  const std::size_t begin = text.find("<inertial>", link);
+  const std::size_t end = text.find("</inertial>", begin) + std::string("</inertial>").size();
+  text.erase(begin, end - begin);
+  const std::string path = writeUrdf("massless_toe", text);
+  const Model model = loadUrdfModel(path);
+  try {
+    Plant plant(model, PlantParameters());
+    ADD_FAILURE() << "no error for " << path;
+  } catch (const ModelError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("joint 'r_toe_flex' moves no inertia"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+  }
+  EXPECT_NO_THROW(Plant(virtualHuman(), PlantParameters()));
 }
 
 }  // namespace
