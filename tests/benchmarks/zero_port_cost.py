@@ -29,6 +29,8 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "examples"))
+sys.path.insert(0, str(REPO / "tests" / "python"))
+import plan_runs  # noqa: E402
 import vhfmu  # noqa: E402
 
 STEP = 0.01
@@ -75,19 +77,16 @@ def plan_for(fmu: Path, work: Path, inputs: dict, steps: int) -> Path:
         archive.extractall(work)
     md = read_model_description(str(fmu))
     refs = {v.name: v.valueReference for v in md.modelVariables}
-    lines = ["version 2", f"binary {work / 'binaries' / 'linux64' / 'VirtualHuman.so'}",
-             f"resources {(work / 'resources').as_uri()}", f"token {md.guid}"]
     # An input the baseline does not have (the interaction ports) can only be left at 0.
     missing = [name for name, value in inputs.items() if name not in refs and value != 0.0]
     if missing:
         raise RuntimeError(f"{fmu}: no inputs {missing}")
-    lines += [f"real {refs[name]} {value!r}" for name, value in inputs.items() if name in refs]
-    if inputs:
-        lines.append(f"boolean {refs[vhfmu.CONSTRAINT_INPUT]} 1")
-    lines += [f"output {refs[name]}" for name in OUTPUTS]
-    lines.append(f"step {STEP!r} {steps}")
+    text = plan_runs.plan_text(2, str(work / "binaries" / "linux64" / "VirtualHuman.so"),
+                               (work / "resources").as_uri(), md,
+                               {name: value for name, value in inputs.items() if name in refs},
+                               list(OUTPUTS), STEP, steps)
     plan = work / f"plan-{steps}.txt"
-    plan.write_text("\n".join(lines) + "\n")
+    plan.write_text(text)
     return plan
 
 

@@ -30,6 +30,8 @@ import pytest
 REPO = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(REPO / "examples"))
 import vhfmu  # noqa: E402
+
+import plan_runs  # noqa: E402
 DIST = Path(os.environ.get("VH_DIST_DIR", REPO / "dist"))
 TREES = {p: REPO / f"build-{p}" for p in ("x86_64-linux", "aarch64-linux", "x86_64-windows")}
 GLIBC_BOUND = (2, 17)
@@ -144,10 +146,6 @@ def test_fmpy_lists_every_platform_and_validates(fmu):
 
 # --- each binary runs -----------------------------------------------------------------------
 
-def variable_refs(md) -> dict:
-    return {v.name: v.valueReference for v in md.modelVariables}
-
-
 @pytest.fixture(scope="module")
 def s1_inputs(fmu_file):
     """S1's inputs (name -> value) as run_scenario.py sets them, from the native FMU's pose."""
@@ -155,25 +153,17 @@ def s1_inputs(fmu_file):
     return vhfmu.with_orientations(vhfmu.scenario_targets("front", pose))
 
 
+def steps() -> int:
+    return int(round(DURATION / STEP))
+
+
 def plan_text(version: int, binary: str, resources: str, md, inputs: dict, outputs: list) -> str:
-    refs = variable_refs(md)
-    token = md.guid if version == 2 else md.instantiationToken
-    lines = [f"version {version}", f"binary {binary}", f"resources {resources}", f"token {token}"]
-    lines += [f"real {refs[name]} {value!r}" for name, value in inputs.items()]
-    if inputs:
-        lines.append(f"boolean {refs[vhfmu.CONSTRAINT_INPUT]} 1")
-    lines += [f"output {refs[name]}" for name in outputs]
-    lines.append(f"step {STEP!r} {int(round(DURATION / STEP))}")
-    return "\n".join(lines) + "\n"
+    """A plan of DURATION at STEP (read at the call, so that a benchmark may change them)."""
+    return plan_runs.plan_text(version, binary, resources, md, inputs, outputs, STEP, steps())
 
 
 def run_plan(command: list, plan: str, work: Path, env=None) -> np.ndarray:
-    (work / "plan.txt").write_text(plan)
-    done = subprocess.run(command, capture_output=True, text=True, timeout=600, env=env)
-    assert done.returncode == 0, f"{command}: exit {done.returncode}\n{done.stderr[-3000:]}"
-    rows = np.array([[float(x) for x in line.split(",")] for line in done.stdout.splitlines()])
-    assert rows.shape[0] == int(round(DURATION / STEP)), done.stdout[-500:]
-    return rows
+    return plan_runs.run_plan(command, plan, work, steps(), env)
 
 
 def unit_io(unit: str, md, s1_inputs: dict):
@@ -186,12 +176,7 @@ def unit_io(unit: str, md, s1_inputs: dict):
     return {}, outputs
 
 
-def loader(tree: Path, platform: str) -> Path:
-    path = tree / "tests" / "platforms" / ("vh_plan_loader" + (".exe" if "windows" in platform
-                                                             else ""))
-    if not path.is_file():
-        pytest.fail(f"{path} is missing: run scripts/package.sh")
-    return path
+loader = plan_runs.tree_loader
 
 
 @pytest.fixture(scope="module")
@@ -230,10 +215,7 @@ def wine_env(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def debian11_root(repo):
-    root = repo / ".cache" / "debian11-essential"
-    if not (root / "lib" / "x86_64-linux-gnu" / "libc.so.6").is_file():  # /usr not merged in 11
-        pytest.fail(f"{root} is not a Debian root: run scripts/setup.sh (it builds it)")
-    return root
+    return plan_runs.debian_root(repo, "debian11-essential")
 
 
 def run_on_platform(fmu, directory, platform, where, unpacked, md, inputs, outputs, request):
@@ -261,23 +243,13 @@ def run_on_platform(fmu, directory, platform, where, unpacked, md, inputs, outpu
         if where == "host":
             return run_plan([str(tree_loader), str(work / "plan.txt")], plan, work)
         # the Debian 11 root: the FMU, the loader and the plan copied in, run through chroot
-        root = request.getfixturevalue("debian11_root")
-        inside = Path(tempfile.mkdtemp(prefix="platform-", dir=root / "tmp"))
-        try:
-            shutil.copytree(folder, inside / "fmu")
-            shutil.copy2(tree_loader, inside / "loader")
-            seen = Path("/") / inside.relative_to(root)
-            seen_binary = seen / "fmu" / binary.relative_to(folder)
-            seen_resources = seen / "fmu" / "resources"
-            plan = plan_text(version, str(seen_binary), seen_resources.as_uri() if version == 2
-                             else str(seen_resources) + "/", md, inputs, outputs)
-            prefix = [] if os.geteuid() == 0 else ["unshare", "--map-root-user"]
-            (inside / "plan.txt").write_text(plan)
-            return run_plan(prefix + ["chroot", str(root), str(seen / "loader"),
-                                      str(seen / "plan.txt")], plan, inside,
-                            {"PATH": "/usr/sbin:/usr/bin:/sbin:/bin", "LANG": "C"})
-        finally:
-            shutil.rmtree(inside)
+        seen_binary = binary.relative_to(folder)
+        return plan_runs.run_in_root(
+            request.getfixturevalue("debian11_root"), folder, tree_loader,
+            lambda seen: plan_text(version, str(seen / seen_binary),
+                                   (seen / "resources").as_uri() if version == 2
+                                   else str(seen / "resources") + "/", md, inputs, outputs),
+            steps())
     finally:
         shutil.rmtree(work)
 
