@@ -32,6 +32,7 @@ add_library(vh_solver STATIC
   shifted_qp.cpp
   slsqp_engine.cpp
   daqp_engine.cpp
+  convex_polygon.cpp
 )
 set_source_files_properties(daqp_engine.cpp PROPERTIES COMPILE_OPTIONS "${VH_DAQP_INCLUDE_OPTIONS}")
 # Includes read "solver/cvode_integrator.hpp".

@@ -10,6 +10,7 @@ add_executable(vh_unit_tests
   controller_test.cpp
   cvode_integrator_test.cpp
   least_distance_qp_test.cpp
+  convex_polygon_test.cpp
   closed_loop_state_test.cpp
   paper_reference_test.cpp
   extended_bound_test.cpp
