@@ -1,5 +1,5 @@
 # Numerical engines: CVODE time integration, the least-distance QP through DAQP (the default) or
-# NLopt's SLSQP.
+# NLopt's SLSQP, and the CoM's static-equilibrium support region (its LPs through DAQP).
 # The host's SUNDIALS (Debian's libsundials-dev) for the host; built from the same sources for
 # any other target (cmake/sundials.cmake).
 if(CMAKE_CROSSCOMPILING)
@@ -33,8 +33,9 @@ add_library(vh_solver STATIC
   slsqp_engine.cpp
   daqp_engine.cpp
   convex_polygon.cpp
+  support_region.cpp
 )
-set_source_files_properties(daqp_engine.cpp PROPERTIES COMPILE_OPTIONS "${VH_DAQP_INCLUDE_OPTIONS}")
+set_source_files_properties(daqp_engine.cpp support_region.cpp PROPERTIES COMPILE_OPTIONS "${VH_DAQP_INCLUDE_OPTIONS}")
 # Includes read "solver/cvode_integrator.hpp".
 target_include_directories(vh_solver PUBLIC ${CMAKE_SOURCE_DIR})
 # SUNDIALS is public so that callers can compare IntegrationStatus::flag with CV_* constants.

@@ -11,6 +11,7 @@ add_executable(vh_unit_tests
   cvode_integrator_test.cpp
   least_distance_qp_test.cpp
   convex_polygon_test.cpp
+  support_region_test.cpp
   closed_loop_state_test.cpp
   paper_reference_test.cpp
   extended_bound_test.cpp

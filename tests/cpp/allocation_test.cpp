@@ -11,6 +11,7 @@
 #include "qp_engines.hpp"
 #include "simulation/closed_loop.hpp"
 #include "simulation/scenario.hpp"
+#include "solver/support_region.hpp"
 
 extern "C" void* __libc_malloc(std::size_t size);
 extern "C" void* __libc_calloc(std::size_t count, std::size_t size);
@@ -122,6 +123,26 @@ TEST_P(NoAllocationWithEngine, ClosedLoopPeriods) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, NoAllocationWithEngine, bothQpEngines(), qpEngineTestName);
+
+// The support region, once its workspace and result are sized: DAQP's LP workspace is set up
+// once, the projection's lists and the polygons are preallocated.
+TEST(NoAllocation, SupportRegion) {
+  SupportRegionWorkspace workspace(8, 64, SupportRegionOptions());
+  SupportRegion region(64);
+  std::vector<SupportContact> contacts(6);
+  for (int i = 0; i < 6; ++i) {
+    contacts[i].position = Eigen::Vector3d(0.1 * i, 0.05 * (i % 3), 0.03 * i);
+    contacts[i].normal = Eigen::Vector3d(0.1 * (i % 2), -0.05 * i, 1.0).normalized();
+    contacts[i].friction = 0.5;
+  }
+  computeSupportRegion(contacts, 70.0, 9.81, workspace, region);
+  ASSERT_EQ(region.status, SupportRegionStatus::kPolygon);
+  EXPECT_EQ(allocationsOf([&] {
+              for (int k = 0; k < 5; ++k)
+                computeSupportRegion(contacts, 70.0, 9.81, workspace, region);
+            }),
+            0);
+}
 
 }  // namespace
 }  // namespace vh::test
