@@ -39,9 +39,18 @@ vh_license_component(console_bridge SPDX BSD-3-Clause KIND linked TARGETS vh_con
 vh_license_component(TinyXML SPDX Zlib KIND linked TARGETS vh_tinyxml
   TEXTS debian-copyright ${tinyxml_root}/debian/copyright)
 
+# SUNDIALS: a tree that builds it from Debian's source package (cmake/sundials.cmake) takes the
+# texts from that tree; the native tree links Debian's libsundials-dev, built from the same source
+# package, whose copyright file is its debian/copyright.
+if(VH_SUNDIALS_ROOT)
+  vh_license_component(SUNDIALS SPDX BSD-3-Clause KIND linked ARCHIVES libsundials_cvode.a
+    TEXTS LICENSE ${VH_SUNDIALS_ROOT}/LICENSE debian-copyright ${VH_SUNDIALS_ROOT}/debian/copyright)
+else()
+  vh_license_component(SUNDIALS SPDX BSD-3-Clause KIND linked ARCHIVES libsundials_cvode.a
+    TEXTS copyright /usr/share/doc/libsundials-dev/copyright)
+endif()
+
 # From Debian's -dev packages: their copyright files (every license in full).
-vh_license_component(SUNDIALS SPDX BSD-3-Clause KIND linked ARCHIVES libsundials_cvode.a
-  TEXTS copyright /usr/share/doc/libsundials-dev/copyright)
 vh_license_component(Eigen SPDX MPL-2.0 KIND header-only
   TEXTS copyright /usr/share/doc/libeigen3-dev/copyright)
 vh_license_component(urdfdom_headers SPDX BSD-3-Clause KIND header-only

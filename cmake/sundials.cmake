@@ -11,6 +11,8 @@ vh_debian_source(sundials_root sundials-6.4.1+dfsg1-3
   sundials_6.4.1+dfsg1-3.debian.tar.xz
   24e9a089401d34a244553c790c5ea32fa794d097005ef4fe7565cc04ba294824)
 file(READ "${sundials_root}/.vh-prepared" sundials_stamp)
+# For the license table (cmake/license_table.cmake, read in the top directory).
+set(VH_SUNDIALS_ROOT "${sundials_root}" CACHE INTERNAL "SUNDIALS' patched source tree")
 # Its code, its warnings: not shown (-w).
 vh_build_dependency(sundials_prefix sundials "${sundials_root}" "${sundials_stamp}"
   -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=OFF -DBUILD_STATIC_LIBS=ON

@@ -21,10 +21,11 @@ phase "C++ tests (ASan + UBSan)"
 # The 10 s scenario runs (Paper/*, PaperReference.*: S1-S3; Scenarios/EveryLevel.*,
 # ExtendedBound.*: S1-S5) take ~15x longer under the sanitizers; they run in the release build
 # above, and the closed loop runs here through StandingStill (10 s, every part) and the motion
-# constraint's unit tests (MotionConstraint.*).
+# constraint's unit tests (MotionConstraint.*). The support region's brute-force comparison
+# (25 000 QPs) and its timing run in the release build too; its other tests run here.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure -j2 \
-  -E '^(Paper/|PaperReference\.|Scenarios/EveryLevel\.|ExtendedBound\.)'
+  -E '^(Paper/|PaperReference\.|Scenarios/EveryLevel\.|ExtendedBound\.|SupportRegion\.(AgreesWith|TimeOf))'
 phase "FMUs of every platform (scripts/package.sh)"
 bash scripts/package.sh
 phase "Python tests"
