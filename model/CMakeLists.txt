@@ -3,6 +3,18 @@ add_library(vh_snapshot STATIC serialization/snapshot_archive.cpp)
 target_include_directories(vh_snapshot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vh_snapshot PUBLIC Eigen3::Eigen)
 
+# Contact geometry: shapes, narrow phase (the contact points of a pair), broad phase. Free of
+# the model, so that it builds and tests alone until the plant uses it.
+add_library(vh_contact_geometry STATIC
+  contact/geometry/box_distance.cpp
+  contact/geometry/plane_pairs.cpp
+  contact/geometry/box_pairs.cpp
+  contact/geometry/box_box.cpp
+  contact/geometry/broad_phase.cpp
+)
+target_include_directories(vh_contact_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vh_contact_geometry PUBLIC Eigen3::Eigen)
+
 # The virtual human: multibody model (URDF loader, Model/Data) and its dynamics algorithms.
 add_library(vh_model STATIC
   multibody/model.cpp

@@ -15,8 +15,9 @@ add_executable(vh_unit_tests
   extended_bound_test.cpp
   interaction_test.cpp
   external_work_bound_test.cpp
+  contact_geometry_test.cpp
 )
-target_link_libraries(vh_unit_tests PRIVATE vh_model vh_solver GTest::gtest_main)
+target_link_libraries(vh_unit_tests PRIVATE vh_model vh_solver vh_contact_geometry GTest::gtest_main)
 target_compile_definitions(vh_unit_tests PRIVATE VH_DEFAULT_URDF="${VH_URDF}"
   VH_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
 gtest_discover_tests(vh_unit_tests DISCOVERY_TIMEOUT 60)
