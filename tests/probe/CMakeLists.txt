@@ -1,2 +1,5 @@
 add_executable(vh_dynamics_probe dynamics_probe.cpp)
 target_link_libraries(vh_dynamics_probe PRIVATE vh_model)
+
+add_executable(vh_contact_geometry_probe contact_geometry_probe.cpp)
+target_link_libraries(vh_contact_geometry_probe PRIVATE vh_contact_geometry)
