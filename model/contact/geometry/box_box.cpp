@@ -255,45 +255,62 @@ void faceContacts(const Box& body, const Box& surface, const Axis& axis,
   }
 }
 
+// The squared distance of separated boxes and their closest points: over the surface's 8
+// vertices against the body box and the body's 12 edges against the surface box (every closest
+// feature pair has one of these). The separation along the separating axis bounds each
+// feature's distance from below, which skips the features on the far sides.
+double closestPoints(const Box& body, const Box& surface, const Axis& axis,
+                     Eigen::Vector3d& on_body, Eigen::Vector3d& on_surface) {
+  const Eigen::Vector3d& n = axis.normal;
+  const double body_bottom = n.dot(body.center) - projectedRadius(body, n);
+  const double surface_top = n.dot(surface.center) + projectedRadius(surface, n);
+  double best = INFINITY;
+  on_body = on_surface = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d w = vertex(surface, k);
+    const double bound = body_bottom - n.dot(w);
+    if (bound * bound >= best) continue;
+    const Eigen::Vector3d v = body.rotation.transpose() * (w - body.center);
+    const Eigen::Vector3d q = closestPointOnBox(v, body.half_extents);
+    const double squared = (v - q).squaredNorm();
+    if (squared < best) {
+      best = squared;
+      on_body = body.center + body.rotation * q;
+      on_surface = w;
+    }
+  }
+  for (int j = 0; j < 3; ++j) {
+    const Eigen::Vector3d direction = 2.0 * body.half_extents[j] * body.rotation.col(j);
+    for (int k = 0; k < 4; ++k) {
+      // The edge along body axis j at the signs k of the other two axes.
+      Eigen::Vector3d corner = -Eigen::Vector3d::Ones();
+      corner[(j + 1) % 3] = (k & 1) ? 1.0 : -1.0;
+      corner[(j + 2) % 3] = (k & 2) ? 1.0 : -1.0;
+      const Eigen::Vector3d start =
+          body.center + body.rotation * corner.cwiseProduct(body.half_extents);
+      const double bound = std::min(n.dot(start), n.dot(start + direction)) - surface_top;
+      if (bound * bound >= best) continue;
+      const SegmentBoxClosest c =
+          closestSegmentBox(surface.rotation.transpose() * (start - surface.center),
+                            surface.rotation.transpose() * direction, surface.half_extents);
+      if (c.squared_distance < best) {
+        best = c.squared_distance;
+        on_body = surface.center + surface.rotation * c.on_segment;
+        on_surface = surface.center + surface.rotation * c.on_box;
+      }
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 void boxBox(const Box& body, const Box& surface, const GeometryTolerances& tol, Contacts& out) {
   out.clear();
   const Axis axis = separatingAxis(body, surface);
   if (axis.separation > 0.0) {
-    // Exact closest points: over the body's 12 edges against the surface box, and the surface's
-    // 8 vertices against the body box (every closest feature pair has one of these).
-    double best = INFINITY;
-    Eigen::Vector3d on_body = Eigen::Vector3d::Zero(), on_surface = Eigen::Vector3d::Zero();
-    for (int j = 0; j < 3; ++j) {
-      for (int k = 0; k < 4; ++k) {
-        // Edge along body axis j: the other two axes' signs from k.
-        Eigen::Vector3d corner = -Eigen::Vector3d::Ones();
-        corner[(j + 1) % 3] = (k & 1) ? 1.0 : -1.0;
-        corner[(j + 2) % 3] = (k & 2) ? 1.0 : -1.0;
-        const Eigen::Vector3d start =
-            body.center + body.rotation * corner.cwiseProduct(body.half_extents);
-        const Eigen::Vector3d direction = 2.0 * body.half_extents[j] * body.rotation.col(j);
-        const SegmentBoxClosest c =
-            closestSegmentBox(surface.rotation.transpose() * (start - surface.center),
-                              surface.rotation.transpose() * direction, surface.half_extents);
-        if (c.squared_distance < best) {
-          best = c.squared_distance;
-          on_body = surface.center + surface.rotation * c.on_segment;
-          on_surface = surface.center + surface.rotation * c.on_box;
-        }
-      }
-    }
-    for (int k = 0; k < 8; ++k) {
-      const Eigen::Vector3d v = body.rotation.transpose() * (vertex(surface, k) - body.center);
-      const Eigen::Vector3d q = closestPointOnBox(v, body.half_extents);
-      const double squared = (v - q).squaredNorm();
-      if (squared < best) {
-        best = squared;
-        on_body = body.center + body.rotation * q;
-        on_surface = body.center + body.rotation * v;
-      }
-    }
+    Eigen::Vector3d on_body, on_surface;
+    const double best = closestPoints(body, surface, axis, on_body, on_surface);
     ContactCandidate c;
     c.distance = std::sqrt(best);
     c.normal = (on_body - on_surface) / c.distance;
