@@ -25,7 +25,8 @@ gtest_discover_tests(vh_unit_tests DISCOVERY_TIMEOUT 60)
 # malloc is interposed there, which the sanitizers do themselves.
 if(NOT VH_SANITIZE)
   add_executable(vh_allocation_tests allocation_test.cpp)
-  target_link_libraries(vh_allocation_tests PRIVATE vh_model vh_solver GTest::gtest_main)
+  target_link_libraries(vh_allocation_tests PRIVATE vh_model vh_solver vh_contact_geometry
+    GTest::gtest_main)
   target_compile_definitions(vh_allocation_tests PRIVATE VH_DEFAULT_URDF="${VH_URDF}")
   gtest_discover_tests(vh_allocation_tests DISCOVERY_TIMEOUT 60)
 endif()

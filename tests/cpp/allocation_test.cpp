@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "contact/geometry/broad_phase.hpp"
 #include "model_fixture.hpp"
 #include "plant/plant_newton.hpp"
 #include "plant/standing_posture.hpp"
@@ -119,6 +120,32 @@ TEST_P(NoAllocationWithEngine, ClosedLoopPeriods) {
       EXPECT_LE(recompute, kPeriods);
     }
   }
+}
+
+// The contact geometry: every pair type, touching, and the broad phase into a reserved list.
+TEST(NoAllocation, ContactGeometry) {
+  BodyShapes body;
+  body.spheres = {{{0.0, 0.0, 0.05}, 0.06}};
+  body.capsules = {{{0.0, 0.0, 0.05}, {0.3, 0.0, 0.05}, 0.06}};
+  body.boxes = {{Eigen::Matrix3d::Identity(), {0.1, 0.0, 0.029}, {0.13, 0.05, 0.03}}};
+  Surfaces scene;
+  scene.planes = {{Eigen::Vector3d::UnitZ(), 0.0}};
+  scene.boxes = {{Eigen::Matrix3d::Identity(), {0.0, 0.0, -0.1}, {1.0, 1.0, 0.1}}};
+  std::vector<ShapePair> pairs;
+  pairs.reserve(6);
+  const GeometryTolerances tol;
+  Contacts out;
+  int candidates = 0;
+  EXPECT_EQ(allocationsOf([&] {
+              listPairs(body, scene, 0.01, pairs);
+              for (const ShapePair& pair : pairs) {
+                collide(body, scene, pair, tol, out);
+                candidates += out.size();
+              }
+            }),
+            0);
+  EXPECT_EQ(pairs.size(), 6u);
+  EXPECT_EQ(candidates, 2 * (1 + 2 + 4));
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, NoAllocationWithEngine, bothQpEngines(), qpEngineTestName);
