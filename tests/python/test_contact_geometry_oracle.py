@@ -1,18 +1,18 @@
 """The contact geometry's narrow phase against coal's distance query, for random poses of every
-pair type.
+pair type, and for capsules and boxes lying almost flat on the ground or a box's face.
 
 The C++ side runs in tests/probe/vh_contact_geometry_probe (its header comment gives the file
 layout). Separated pairs: the distance, the normal and both witness points (candidate 0) must
-agree with coal's; penetrating pairs: the depth and normal against coal's EPA, where the
-penetration is a single face's (sphere, capsule, box against a plane; sphere and capsule against
-a box whose face gives the least travel).
+agree with coal's; penetrating pairs: the depth and normal against coal's EPA (signed distance),
+except for a capsule whose segment enters the box, where ours is the least travel along the box's
+face normals, never less than coal's least travel in any direction. Near-flat poses: ours against
+the exact gap and lowest point, and how far coal's own distance is from it.
 """
 import subprocess
 
+import coal
 import numpy as np
 import pytest
-
-coal = pytest.importorskip("coal")
 
 PAIRS = ["sphere-plane", "capsule-plane", "box-plane", "sphere-box", "capsule-box", "box-box"]
 POSES = 400  # per pair type
@@ -27,6 +27,12 @@ SEPARATED_TOLERANCE = {
     "capsule-box": 1e-9,
     "box-box": 1e-9,
 }
+# Flat-lying capsules and boxes: coal's GJK-EPA for two boxes stops short there (its criterion
+# on the support gap), by up to about 1e-6 m at gaps and tilts of 1e-6.
+NEAR_FLAT = ["capsule-plane", "box-plane", "capsule-box", "box-box"]
+NEAR_FLAT_COAL_TOLERANCE = {"capsule-plane": 1e-15, "box-plane": 1e-15, "capsule-box": 1e-12,
+                            "box-box": 2e-6}
+
 # Penetrating pairs (capsule-box: only those whose segment stays outside the box) against
 # coal's EPA or its analytic pairs.
 PENETRATING_TOLERANCE = dict(SEPARATED_TOLERANCE)
@@ -85,7 +91,8 @@ def coal_object(kind, shape):
         return (coal.Capsule(shape["radius"], np.linalg.norm(axis)),
                 coal.Transform3s(rotation_to_z(axis), 0.5 * (shape["a"] + shape["b"])))
     if kind == "box":
-        return coal.Box(*(2.0 * shape["half"])), coal.Transform3s(shape["rotation"], shape["center"])
+        return (coal.Box(*(2.0 * shape["half"])),
+                coal.Transform3s(shape["rotation"], shape["center"]))
     return coal.Halfspace(shape["normal"], shape["offset"]), coal.Transform3s()
 
 
@@ -115,6 +122,53 @@ def pair_poses(pair, rng):
     return poses
 
 
+def rotation_about(axis, angle):
+    k = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * k @ k
+
+
+def near_flat_poses(pair, rng):
+    """A capsule or box lying almost flat just above (or in) the ground or a box's top face,
+    over the face: tilt and roll from 1e-6 to 0.1 rad, gaps from -1 mm to 1 cm (the poses the
+    contacts will live in). The exact distance is the gap of the lowest point, which the body
+    keeps as exact_distance and exact_point."""
+    body_kind, surface_kind = pair.split("-")
+    poses = []
+    for _ in range(POSES):
+        if surface_kind == "plane":
+            surface, top = {"normal": np.array([0.0, 0.0, 1.0]), "offset": 0.0}, 0.0
+        else:
+            surface = {"rotation": np.eye(3), "center": np.zeros(3),
+                       "half": np.array([0.5, 0.3, 0.02])}
+            top = 0.02
+        tilt, roll = 10.0 ** rng.uniform(-6, -1, size=2)
+        heading = rng.uniform(0, 2 * np.pi)
+        axis = np.array([np.cos(heading), np.sin(heading), 0.0])
+        lift = np.cross([0.0, 0.0, 1.0], axis)
+        tilted = axis * np.cos(tilt) + [0.0, 0.0, np.sin(tilt)]
+        rotation = rotation_about(tilted, roll) @ np.column_stack(
+            [tilted, lift, np.cross(tilted, lift)])
+        gap = max(rng.choice([-1.0, 1.0]) * 10.0 ** rng.uniform(-9, -2), -1e-3)
+        center = np.array([rng.uniform(-0.3, 0.3), rng.uniform(-0.1, 0.1), 0.0])
+        if body_kind == "capsule":
+            half, radius = rng.uniform(0.05, 0.15), rng.uniform(0.03, 0.06)
+            a, b = center - half * rotation[:, 0], center + half * rotation[:, 0]
+            lowest = min(a, b, key=lambda x: x[2]) - [0.0, 0.0, radius]
+            shift = np.array([0.0, 0.0, top + gap - lowest[2]])
+            body = {"a": a + shift, "b": b + shift, "radius": radius}
+        else:
+            half = np.array([0.13, 0.05, 0.03])
+            corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+            vertices = (rotation @ (corners * half).T).T + center
+            lowest = min(vertices, key=lambda x: x[2])
+            shift = np.array([0.0, 0.0, top + gap - lowest[2]])
+            body = {"rotation": rotation, "center": center + shift, "half": half}
+        body["exact_distance"] = gap
+        body["exact_point"] = lowest + shift
+        poses.append((body_kind, body, surface_kind, surface))
+    return poses
+
+
 @pytest.fixture(scope="module")
 def results(build_dir, tmp_path_factory):
     probe = build_dir / "tests" / "probe" / "vh_contact_geometry_probe"
@@ -123,8 +177,11 @@ def results(build_dir, tmp_path_factory):
                     "vh_contact_geometry_probe")
     rng = np.random.default_rng(20260514)
     cases = [(pair, pose) for pair in PAIRS for pose in pair_poses(pair, rng)]
+    cases += [(f"near-flat {pair}", pose)
+              for pair in NEAR_FLAT for pose in near_flat_poses(pair, rng)]
     work = tmp_path_factory.mktemp("geometry_probe")
-    records = [np.concatenate([[PAIRS.index(pair)], encode(p[0], p[1]), encode(p[2], p[3])])
+    records = [np.concatenate([[PAIRS.index(pair.removeprefix("near-flat "))],
+                               encode(p[0], p[1]), encode(p[2], p[3])])
                for pair, p in cases]
     np.asarray(records, dtype="<f8").tofile(work / "in.bin")
     subprocess.run([str(probe), str(work / "in.bin"), str(work / "out.bin")], check=True)
@@ -184,3 +241,24 @@ def test_penetrating_pairs_agree_with_coal_epa(results, pair):
     assert segment_inside["extra_depth_min"] >= -1e-12
     assert penetrating["distance"] <= PENETRATING_TOLERANCE[pair]
     assert penetrating["normal"] <= PENETRATING_TOLERANCE[pair]
+
+
+@pytest.mark.parametrize("pair", NEAR_FLAT)
+def test_near_flat_pairs_are_exact_where_coal_is_not(results, pair):
+    """Ours against the exact gap and lowest point; coal's distance against the exact gap,
+    which is where coal's GJK (box-box) is the limit."""
+    cases, out = results
+    ours = {"distance": 0.0, "point": 0.0}
+    coal_error = 0.0
+    count = 0
+    for (name, (bk, body, sk, surface)), row in zip(cases, out):
+        if name != f"near-flat {pair}":
+            continue
+        count += 1
+        ours["distance"] = max(ours["distance"], abs(row[1] - body["exact_distance"]))
+        ours["point"] = max(ours["point"], np.linalg.norm(row[5:8] - body["exact_point"]))
+        cd = coal_distance(coal_object(bk, body), coal_object(sk, surface))[0]
+        coal_error = max(coal_error, abs(cd - body["exact_distance"]))
+    print(f"\nnear-flat {pair}: {count} poses, ours {ours}, coal's distance {coal_error:.3g}")
+    assert ours["distance"] <= 1e-15 and ours["point"] <= 1e-15
+    assert coal_error <= NEAR_FLAT_COAL_TOLERANCE[pair]
