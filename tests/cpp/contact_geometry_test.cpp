@@ -93,6 +93,9 @@ TEST(CapsulePlane, LyingFlatRestsOnBothEndsAndTiltedOnTheLowerOne) {
   ASSERT_EQ(out.size(), 1);
   EXPECT_NEAR(out[0].distance, 0.002, kTol);
   expectVector(out[0].on_surface, {0.4, 0.0, 0.0});
+  // A capsule of no length is a sphere: one point.
+  capsulePlane({{0.1, 0.0, 0.05}, {0.1, 0.0, 0.05}, 0.06}, kGround, kDefault, out);
+  EXPECT_EQ(out.size(), 1);
   // Tilted but both ends in the ground: both are contacts.
   capsulePlane({{0.0, 0.0, 0.05}, {0.4, 0.0, 0.01}, 0.06}, kGround, kDefault, out);
   ASSERT_EQ(out.size(), 2);

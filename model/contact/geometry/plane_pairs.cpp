@@ -33,6 +33,7 @@ void capsulePlane(const Capsule& c, const Plane& p, const GeometryTolerances& to
   const ContactCandidate& low = ca.distance <= cb.distance ? ca : cb;
   const ContactCandidate& high = ca.distance <= cb.distance ? cb : ca;
   out.add(low);
+  if (c.a == c.b) return;  // a sphere: one point
   if (high.distance <= low.distance + tol.flat || high.distance <= 0.0) out.add(high);
 }
 
