@@ -92,13 +92,24 @@ void Instance::ensureSimulation() {
       throw ModelError("model.urdf = '" + wanted.urdf_path + "': the body has nq = " +
                        std::to_string(model.nq) + ", nv = " + std::to_string(model.nv) +
                        "; this FMU's interface is for nq = 46, nv = 45 (6 root + 39 joints)");
+    // Targets the master did not set follow this body's standing pose, which must lie within
+    // their ranges (a URDF may put a hand frame anywhere): else no value of theirs is valid.
+    FmuValues fresh = defaultValues(wanted.urdf_path, *built);
+    const std::vector<Variable>& table = variables();
+    const auto follows_pose = [&](std::size_t i) {
+      return table[i].causality == Causality::kInput && table[i].real && !assigned_[i];
+    };
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      const double standing = follows_pose(i) ? table[i].real(fresh, table[i].index) : 0.0;
+      if (follows_pose(i) && !acceptable(table[i], standing))
+        throw ModelError("model.urdf = '" + wanted.urdf_path +
+                         "': the body's standing pose gives '" + table[i].name + "' = " +
+                         formatNumber(standing) + ", outside its range " + rangeText(table[i]));
+    }
     simulation_ = std::move(built);
     log(Status::kOK, LogCategory::kEvents, "simulation built: body from " + wanted.urdf_path);
-    // Targets the master did not set follow this body's standing pose.
-    FmuValues fresh = defaultValues(wanted.urdf_path, *simulation_);
-    const std::vector<Variable>& table = variables();
     for (std::size_t i = 0; i < table.size(); ++i)
-      if (table[i].causality == Causality::kInput && table[i].real && !assigned_[i])
+      if (follows_pose(i))
         table[i].real(values_, table[i].index) = table[i].real(fresh, table[i].index);
   }
   simulation_->setControllerParameters(values_.settings.control);

@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -137,6 +139,31 @@ TEST(FmuRobustness, FmuStateRestoresOutOfTheErrorState) {
   EXPECT_EQ(fmi2DoStep(fmu.c, 0.01, 0.01, fmi2True), fmi2Error);
   fmi2FreeFMUstate(fmu.c, &fresh);
   fmi2FreeFMUstate(fmu.c, &in_error);
+}
+
+// A URDF may put a hand frame anywhere; the targets that follow the standing pose then lie out
+// of their ranges, and no value of theirs would be valid (a saved state could not be restored).
+// Refused at initialization with the variable and its value named; a good URDF then initializes.
+TEST(FmuRobustness, BodyWhoseStandingPoseIsOutOfTheTargetsRangesIsRefusedByName) {
+  std::ifstream in(std::string(VH_URDF_DIRECTORY) + "/virtual_human.urdf");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string origin = "<origin xyz=\"0 0 -0.0433\"";  // the rhand frame on its hand
+  const std::size_t at = text.find(origin, text.find("<joint name=\"rhand_fixed\""));
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, origin.size(), "<origin xyz=\"1e308 0 -0.0433\"");
+  char directory[] = "/tmp/vh_far_hand_XXXXXX";
+  ASSERT_NE(mkdtemp(directory), nullptr);
+  const std::string path = std::string(directory) + "/far_hand.urdf";
+  std::ofstream(path) << text;
+  Fmu fmu;
+  const fmi2ValueReference urdf = vr("model.urdf");
+  const fmi2String value = path.c_str();
+  ASSERT_EQ(fmi2SetString(fmu.c, &urdf, 1, &value), fmi2OK) << fmu.log.all();
+  ASSERT_EQ(fmi2EnterInitializationMode(fmu.c), fmi2OK);
+  EXPECT_EQ(fmi2ExitInitializationMode(fmu.c), fmi2Error);
+  EXPECT_TRUE(fmu.logged("'target.rhand.x' = ", "outside its range [-3, 3]")) << fmu.log.all();
+  std::remove(path.c_str());
+  rmdir(directory);
 }
 
 TEST(FmuRobustness, StepEndingBeforeTheFmuTimeIsRefusedAndTheInstanceStepsOn) {
