@@ -178,8 +178,13 @@ Status BoxInstance::doStep(double communication_point, double step_size) {
   }
   // The simulation's clock starts at 0 at startTime.
   const double dt = (end - start_time_) - simulation_->time();
+  // The step's start, so that a step that fails leaves the box where the last good one did:
+  // what the master reads, and a state it saves, are those results (a non-finite state could
+  // not be restored).
+  const vh::box::BoxSimulation step_start = *simulation_;
   if (dt > 0.0) simulation_->advance(dt, handsOf(values_));
   if (!simulation_->finite()) {
+    *simulation_ = step_start;
     phase_ = kStepFailed;
     terminated_ = true;
     log(Status::kDiscard, LogCategory::kWarning,

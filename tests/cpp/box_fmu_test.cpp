@@ -96,6 +96,33 @@ bool same(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
+// A hand that jumps 10 m between steps flings the box past what doubles hold: the step is
+// discarded and the box stays where the last good step left it, so that what the master reads
+// and a state it saves then are those results (a state holding the non-finite box could not be
+// restored). The case the fuzzer found (FMI 3.0), through FMI 2.0.
+TEST(BoxFmu, AFailedStepLeavesTheLastGoodResultsAndASavedStateRestores) {
+  Box2 box;
+  ASSERT_EQ(box.set("rhand.x", -9.999999999999998), fmi2OK);
+  ASSERT_EQ(box.set("rhand.vy", -0.16585699955461905), fmi2OK);
+  box.initialize();
+  ASSERT_EQ(fmi2DoStep(box.c, 0.0, 0.01, fmi2True), fmi2OK) << box.log.all();
+  ASSERT_EQ(fmi2DoStep(box.c, 0.01, 0.0012749663409200667, fmi2True), fmi2OK) << box.log.all();
+  const char* const pose[] = {"box.x", "box.y", "box.z", "box.vx", "box.vy", "box.vz"};
+  std::vector<double> good;
+  for (const char* name : pose) good.push_back(box.get(name));
+  ASSERT_EQ(box.set("rhand.x", -0.06669205506603526), fmi2OK);
+  ASSERT_EQ(fmi2DoStep(box.c, 0.011274966340920067, 0.014414666600066267, fmi2True), fmi2Discard);
+  EXPECT_NE(box.log.last().find("no longer finite"), std::string::npos) << box.log.last();
+  const std::vector<double> after = box.outputs();
+  for (std::size_t i = 0; i < after.size(); ++i) EXPECT_TRUE(std::isfinite(after[i])) << i;
+  for (std::size_t i = 0; i < good.size(); ++i) EXPECT_EQ(box.get(pose[i]), good[i]) << pose[i];
+  fmi2FMUstate state = nullptr;
+  ASSERT_EQ(fmi2GetFMUstate(box.c, &state), fmi2OK);
+  EXPECT_EQ(fmi2SetFMUstate(box.c, state), fmi2OK) << box.log.all();
+  EXPECT_TRUE(same(box.outputs(), after));
+  fmi2FreeFMUstate(box.c, &state);
+}
+
 TEST(BoxFmu, HeldHandsCarryHalfTheWeightEachAndNothingMoves) {
   Box2 box;
   ASSERT_NE(box.c, nullptr) << box.log.all();
