@@ -83,8 +83,26 @@ if(VH_ZIG)
     ARCHIVES libc_nonshared.a OBJECTS crti.o crtn.o
     TEXTS LICENSES ${zig_dir}/lib/libc/glibc/LICENSES LGPL-2.1 /usr/share/common-licenses/LGPL-2.1)
 endif()
+# Debian's mingw-w64 g++ (cmake/toolchains/gcc-cross.cmake, a measured candidate): GCC's runtime
+# as above, with the copyright file of Debian's gcc-mingw-w64; mingw-w64's C runtime and import
+# libraries, with the copyright file of Debian's mingw-w64-common.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_NAME STREQUAL "Windows")
+  set(mingw_gcc_copyright /usr/share/doc/gcc-mingw-w64-base/copyright)
+  vh_license_component(gcc-runtime-mingw-w64 SPDX "GPL-3.0-or-later WITH GCC-exception-3.1"
+    KIND linked ARCHIVES libstdc++.a libgcc.a libgcc_eh.a OBJECTS crtbegin.o crtend.o
+    TEXTS GPL-3 /usr/share/common-licenses/GPL-3 copyright ${mingw_gcc_copyright}
+    EXCERPTS GCC-RUNTIME-LIBRARY-EXCEPTION-3.1 ${mingw_gcc_copyright}
+      "GCC RUNTIME LIBRARY EXCEPTION" "requirements of the license of GCC.")
+  vh_license_component(mingw-w64-debian SPDX "ZPL-2.1 AND MIT AND BSD-3-Clause AND public domain"
+    KIND linked ARCHIVES libmingw32.a libmingwex.a libmoldname.a libmsvcrt.a libkernel32.a
+      libadvapi32.a libshell32.a libuser32.a libwinpthread.a
+    OBJECTS crt2.o dllcrt2.o
+    TEXTS copyright /usr/share/doc/mingw-w64-common/copyright)
+endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   set(VH_TOOLCHAIN_LICENSE_COMPONENTS gcc-runtime glibc)
+elseif(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_NAME STREQUAL "Windows")
+  set(VH_TOOLCHAIN_LICENSE_COMPONENTS gcc-runtime-mingw-w64 mingw-w64-debian)
 elseif(VH_ZIG AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
   set(VH_TOOLCHAIN_LICENSE_COMPONENTS llvm-runtime zig-compiler-rt glibc-zig)
 elseif(VH_ZIG AND CMAKE_SYSTEM_NAME STREQUAL "Windows")
