@@ -48,7 +48,8 @@ add_library(vh_model STATIC
 target_include_directories(vh_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # urdfdom and TinyXML: the static builds of cmake/urdfdom.cmake, so that the tests parse with the
 # same code as the FMU.
-target_link_libraries(vh_model PUBLIC Eigen3::Eigen vh_solver vh_snapshot PRIVATE vh_urdfdom_model vh_tinyxml)
+target_link_libraries(vh_model PUBLIC Eigen3::Eigen vh_solver vh_snapshot
+  PRIVATE vh_urdfdom_model vh_tinyxml vh_console_bridge)
 
 # The partners of the body in co-simulation: the box carried in both hands.
 add_subdirectory(partners/box)

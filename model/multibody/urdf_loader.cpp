@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <mutex>
 #include <set>
 #include <sstream>
 
+#include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 #include <Eigen/Eigenvalues>
@@ -265,6 +267,42 @@ struct Builder {
   }
 };
 
+// urdfdom says why it rejects a file, or what it drops while keeping the rest, only through
+// console_bridge's log, whose handler is one per process. One handler is installed, once: it
+// passes an error to the parse under way on the same thread (so that the refusal can carry
+// urdfdom's words), and a warning, or an error no parse listens for, to stderr as console_bridge
+// would.
+class ParserMessages : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*file*/,
+           int /*line*/) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_WARN) return;
+    if (listening_ && level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      if (!listening_->empty()) *listening_ += "; ";
+      *listening_ += text;
+    } else {
+      fallback_.log(text, level, "urdfdom", 0);
+    }
+  }
+  // Collects the messages of the calling thread into `messages` until the returned guard ends.
+  struct Listening {
+    explicit Listening(std::string& messages) { listening_ = &messages; }
+    ~Listening() { listening_ = nullptr; }
+    Listening(const Listening&) = delete;
+    Listening& operator=(const Listening&) = delete;
+  };
+  static void install() {
+    static ParserMessages handler;
+    static std::once_flag installed;
+    std::call_once(installed, [] { console_bridge::useOutputHandler(&handler); });
+  }
+
+ private:
+  static thread_local std::string* listening_;
+  console_bridge::OutputHandlerSTD fallback_;
+};
+thread_local std::string* ParserMessages::listening_ = nullptr;
+
 Eigen::VectorXd toVector(const std::vector<double>& x) {
   return Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
 }
@@ -274,9 +312,19 @@ Eigen::VectorXd toVector(const std::vector<double>& x) {
 Model loadUrdfModel(const std::string& path) {
   const std::string text = readUrdfFile(path);
   checkStructure(path, text);
-  const urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(text);
+  ParserMessages::install();
+  std::string parser_messages;
+  urdf::ModelInterfaceSharedPtr urdf_model;
+  {
+    const ParserMessages::Listening listening(parser_messages);
+    urdf_model = urdf::parseURDF(text);
+  }
   if (!urdf_model)
-    throw ModelError("urdfdom rejected URDF '" + path + "' (its reason is printed on stderr)");
+    throw ModelError("urdfdom rejected URDF '" + path + "': " +
+                     (parser_messages.empty() ? std::string("no reason given") : parser_messages));
+  // urdfdom keeps a link whose part it could not read (without that part): not a sound body.
+  if (!parser_messages.empty())
+    throw ModelError("urdfdom could not read all of URDF '" + path + "': " + parser_messages);
   const urdf::LinkConstSharedPtr root = urdf_model->getRoot();
   if (!root) throw ModelError("URDF '" + path + "' has no root link");
 

@@ -132,6 +132,18 @@ TEST(UrdfErrors, SmallValidTreeLoads) {
   EXPECT_DOUBLE_EQ(model.total_mass, 2.0);
 }
 
+// What urdfdom refuses and our own checks do not look at (a joint's origin): the error carries
+// urdfdom's own words, not a pointer to stderr.
+TEST(UrdfErrors, UrdfdomRefusalCarriesItsWords) {
+  std::string j = joint("j1", "revolute", "a", "b");
+  j.replace(j.find("xyz=\"0 0 0.1\""), std::string("xyz=\"0 0 0.1\"").size(), "xyz=\"0 abc 0.1\"");
+  const std::string path = writeUrdf("joint_origin", robot(link("a") + link("b") + j));
+  const std::string msg = loadError(path);
+  EXPECT_NE(msg.find("urdfdom rejected URDF '" + path + "'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("[abc]"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("stderr"), std::string::npos) << msg;
+}
+
 // A number urdfdom cannot read inside a link: it would only log it and keep the link with a zero
 // mass (an <inertial> <origin>) or without the shape (a <collision> geometry). Refused by name.
 TEST(UrdfErrors, UnreadableNumberInALinkNamesTheElementAndItsText) {
